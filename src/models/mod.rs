@@ -1,0 +1,1 @@
+//! One file per FMU: glue between physics and the model contract.

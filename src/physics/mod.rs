@@ -1,0 +1,1 @@
+//! The thesis physics: pure functions and small structs, SI units, thesis equation numbers.

@@ -1,0 +1,1 @@
+//! Integrators, knowing nothing of FMI.
