@@ -1,1 +1,360 @@
-//! Integrators, knowing nothing of FMI.
+//! Integrators for the strut, isolator and vehicle ODEs, knowing nothing of FMI.
+//!
+//! - [`Method::DormandPrince`]: explicit Runge–Kutta 5(4) with PI step control, for the
+//!   non-stiff incompressible and linear-spring models;
+//! - [`Method::Rosenbrock`]: RODAS4 (Hairer–Wanner), a stiffly accurate, L-stable Rosenbrock
+//!   method of order 4(3) with a finite-difference Jacobian and a dense LU, for the stiff
+//!   compressible-fluid strut;
+//! - [`Method::Rk4`]: classical fixed-step Runge–Kutta (the thesis's method).
+//!
+//! Why these, and not a crate: see `docs/integrators.md`. In short, co-simulation needs
+//! "integrate exactly to t_end, atomically, with the step size carried across calls, the whole
+//! state plain f64s, and never step blindly across an input breakpoint"; the Rust ODE crates
+//! own their loop and state, so the coupling is ours and the methods are short.
+//!
+//! A system is an [`OdeSystem`] of fixed dimension `N`; the integration state is a
+//! [`SolverState`] (time, state vector, step-size memory) that is `Copy`, serialisable to plain
+//! f64s, and advanced by [`SolverState::integrate_to`], which commits only on success.
+
+// `!(x > 0.0)` is deliberate throughout: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+mod dopri5;
+mod rk4;
+mod rodas;
+
+use nalgebra::{Const, DimMin};
+use std::fmt;
+
+/// A first-order ODE y' = f(t, y) of dimension `N`.
+pub trait OdeSystem<const N: usize> {
+    /// Why the right-hand side could not be evaluated (the state left the model's domain).
+    type Error: Clone + fmt::Debug;
+
+    /// Evaluate f(t, y) into `dy`. Must not allocate. An error rejects the trial step (the
+    /// integrator retries with a smaller step, and reports the error when it cannot).
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), Self::Error>;
+
+    /// Typical magnitude of each component (absolute tolerance `rtol · scale`; also sizes the
+    /// finite-difference increments of the Jacobian).
+    fn scales(&self) -> [f64; N];
+
+    /// Magnitudes to which the relative tolerance applies at (t, y): the local error of
+    /// component i must stay below `rtol · m_i`. Default `scale_i + |y_i|`. A system overrides
+    /// it when an error is better judged on a derived quantity (the isolator judges its mass
+    /// coordinates by the strut's relative motion, whose small values matter).
+    fn error_magnitudes(&self, _t: f64, y: &[f64; N], m: &mut [f64; N]) {
+        let s = self.scales();
+        for i in 0..N {
+            m[i] = s[i] + y[i].abs();
+        }
+    }
+
+    /// Longest step the system advises from (t, y) with derivative `dy`: a prediction of the
+    /// time to the next kink of f in y (a friction band edge, a stop contact), so that a step
+    /// does not straddle it unseen (error estimators can be fooled by a kink near a step's
+    /// end). Default: no limit.
+    fn step_limit(&self, _t: f64, _y: &[f64; N], _dy: &[f64; N]) -> f64 {
+        f64::INFINITY
+    }
+
+    /// First time strictly after `t` at which f has a jump or kink in t (input breakpoints).
+    /// Steps end exactly there; the last stage of such a step sees the left limit.
+    fn next_breakpoint(&self, _t: f64) -> Option<f64> {
+        None
+    }
+}
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    DormandPrince,
+    Rosenbrock,
+    Rk4,
+}
+
+/// Integrator settings (not part of the state).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    pub method: Method,
+    /// Relative tolerance of the error-controlled methods.
+    pub rtol: f64,
+    /// Largest step of the error-controlled methods, s.
+    pub h_max: f64,
+    /// Internal step of [`Method::Rk4`], s.
+    pub h_rk4: f64,
+    /// Safety cap on the steps of one `integrate_to` call.
+    pub max_steps: u64,
+    /// The system is the same function as in the previous call (no input changed): the
+    /// derivative at the end of that call may be reused (Dormand–Prince's FSAL across calls).
+    /// Results are bit-identical either way; this only saves one evaluation per call.
+    pub same_system: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            method: Method::DormandPrince,
+            rtol: 1e-6,
+            h_max: f64::INFINITY,
+            h_rk4: 1e-4,
+            max_steps: 10_000_000,
+            same_system: false,
+        }
+    }
+}
+
+/// Why an integration failed; the caller's state is unchanged.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolveError<E> {
+    /// The system reported leaving its domain at time `t` and no smaller step avoids it.
+    Domain { t: f64, error: E },
+    /// The state or its derivative became non-finite at time `t`.
+    NonFinite { t: f64 },
+    /// The step size fell below the resolution of time at `t`.
+    StepSizeUnderflow { t: f64, h: f64 },
+    /// More than `max_steps` steps in one call.
+    TooManySteps { t: f64 },
+    /// `t_end` is before the current time or not finite, or settings are invalid.
+    InvalidRequest(String),
+}
+
+impl<E: fmt::Display> fmt::Display for SolveError<E> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolveError::Domain { t, error } => write!(f, "at t = {t} s: {error}"),
+            SolveError::NonFinite { t } => {
+                write!(f, "at t = {t} s: the state became non-finite (diverged)")
+            }
+            SolveError::StepSizeUnderflow { t, h } => {
+                write!(
+                    f,
+                    "at t = {t} s: integrator step size {h:e} s fell below the time resolution"
+                )
+            }
+            SolveError::TooManySteps { t } => {
+                write!(f, "at t = {t} s: too many integrator steps in one call")
+            }
+            SolveError::InvalidRequest(m) => f.write_str(m),
+        }
+    }
+}
+
+/// Counters (diagnostics only; not part of the serialised state).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub rhs_evals: u64,
+    pub jacobians: u64,
+}
+
+/// The integration state: time, state vector and the step-size controller's memory.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverState<const N: usize> {
+    /// Current time, s.
+    pub t: f64,
+    /// Current state.
+    pub y: [f64; N],
+    /// Step size to try next (0: not yet known, estimated at the next call), s.
+    pub h: f64,
+    /// PI controller memory (Dormand–Prince: previous accepted error).
+    pub err_old: f64,
+    /// Gustafsson controller memory (Rosenbrock: previous accepted step and error).
+    pub h_acc: f64,
+    pub err_acc: f64,
+    /// Counters (not serialised, not compared meaningfully).
+    pub stats: Stats,
+    /// f(t, y) when known from the last step (not serialised: recomputing it gives the same
+    /// bits).
+    pub f_cache: Option<[f64; N]>,
+}
+
+/// Number of f64 in [`SolverState::to_f64s`] besides the state vector.
+pub const STATE_HEADER_LEN: usize = 5;
+
+impl<const N: usize> SolverState<N> {
+    pub fn new(t: f64, y: [f64; N]) -> Self {
+        SolverState {
+            t,
+            y,
+            h: 0.0,
+            err_old: 1e-4,
+            h_acc: 0.0,
+            err_acc: 1e-2,
+            stats: Stats::default(),
+            f_cache: None,
+        }
+    }
+
+    /// Plain-f64 image: `[t, h, err_old, h_acc, err_acc, y_0 … y_{N−1}]`.
+    pub fn to_f64s(&self) -> Vec<f64> {
+        let mut v = vec![self.t, self.h, self.err_old, self.h_acc, self.err_acc];
+        v.extend_from_slice(&self.y);
+        v
+    }
+
+    /// Inverse of [`SolverState::to_f64s`]; `None` if the length is wrong or a value is
+    /// non-finite or out of range.
+    pub fn from_f64s(v: &[f64]) -> Option<Self> {
+        if v.len() != STATE_HEADER_LEN + N || !v.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        if v[1] < 0.0 || v[2] <= 0.0 || v[3] < 0.0 || v[4] <= 0.0 {
+            return None;
+        }
+        let mut y = [0.0; N];
+        y.copy_from_slice(&v[STATE_HEADER_LEN..]);
+        Some(SolverState {
+            t: v[0],
+            y,
+            h: v[1],
+            err_old: v[2],
+            h_acc: v[3],
+            err_acc: v[4],
+            stats: Stats::default(),
+            f_cache: None,
+        })
+    }
+
+    /// Integrate from `self.t` to exactly `t_end`. On success the state is at `t_end`; on error
+    /// it is unchanged (the work is done on a copy and committed at the end).
+    pub fn integrate_to<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        settings: &Settings,
+        t_end: f64,
+    ) -> Result<(), SolveError<S::Error>>
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(SolveError::InvalidRequest(format!(
+                "cannot integrate from t = {} s to t = {} s",
+                self.t, t_end
+            )));
+        }
+        let ok_tol = settings.rtol > 0.0 && settings.rtol < 1.0 && settings.h_max > 0.0;
+        if !ok_tol
+            || !(settings.method != Method::Rk4
+                || (settings.h_rk4 > 0.0 && settings.h_rk4.is_finite()))
+        {
+            return Err(SolveError::InvalidRequest(format!(
+                "invalid integrator settings: rtol = {}, h_max = {}, h_rk4 = {}",
+                settings.rtol, settings.h_max, settings.h_rk4
+            )));
+        }
+        if t_end == self.t {
+            return Ok(());
+        }
+        let mut work = *self;
+        if !settings.same_system {
+            work.f_cache = None;
+        }
+        let mut budget = settings.max_steps;
+        // Split at breakpoints: within a segment f is smooth in t.
+        while work.t < t_end {
+            let (seg_end, is_bp) = match sys.next_breakpoint(work.t) {
+                Some(b) if b < t_end => (b, true),
+                Some(b) if b == t_end => (t_end, true),
+                _ => (t_end, false),
+            };
+            let seg = Segment {
+                end: seg_end,
+                t_last_stage: if is_bp { seg_end.next_down() } else { seg_end },
+            };
+            match settings.method {
+                Method::DormandPrince => {
+                    dopri5::integrate(&mut work, sys, settings, seg, &mut budget)?
+                }
+                Method::Rosenbrock => rodas::integrate(&mut work, sys, settings, seg, &mut budget)?,
+                Method::Rk4 => rk4::integrate(&mut work, sys, settings, seg)?,
+            }
+            work.t = seg_end;
+        }
+        *self = work;
+        Ok(())
+    }
+}
+
+/// A stretch of time on which f is smooth; a stage at its end is evaluated at `t_last_stage`
+/// (the left limit when the end is a breakpoint).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Segment {
+    pub end: f64,
+    pub t_last_stage: f64,
+}
+
+impl Segment {
+    /// Time of a stage at `t + c·h`, kept inside the segment (`landing`: this step ends at the
+    /// segment end).
+    #[inline]
+    pub fn stage_time(&self, t: f64, c: f64, h: f64, landing: bool) -> f64 {
+        if landing && c == 1.0 {
+            self.t_last_stage
+        } else {
+            (t + c * h).min(self.t_last_stage)
+        }
+    }
+}
+
+/// RMS norm of `e` weighted by `rtol · max(m0, m1)` (error magnitudes at both ends of a step).
+#[inline]
+pub(crate) fn error_norm<const N: usize>(
+    e: &[f64; N],
+    m0: &[f64; N],
+    m1: &[f64; N],
+    rtol: f64,
+) -> f64 {
+    let mut acc = 0.0;
+    for i in 0..N {
+        let r = e[i] / (rtol * m0[i].max(m1[i]));
+        acc += r * r;
+    }
+    (acc / N as f64).sqrt()
+}
+
+/// `x^p` for x > 0 to about 1e-7 relative, for the step-size controllers: they need no
+/// accuracy, only determinism, and libm's pow would cost as much as the model's own
+/// transcendental functions.
+#[inline]
+pub(crate) fn pow_fast(x: f64, p: f64) -> f64 {
+    use std::f64::consts::{LN_2, LOG2_E, SQRT_2};
+    if !(x.is_normal() && x > 0.0) {
+        return x.powf(p);
+    }
+    // ln x = e ln 2 + ln m, m in [1/√2, √2), ln m = 2 atanh((m − 1)/(m + 1)).
+    let bits = x.to_bits();
+    let mut e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let mut m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    if m > SQRT_2 {
+        m *= 0.5;
+        e += 1;
+    }
+    let u = (m - 1.0) / (m + 1.0);
+    let u2 = u * u;
+    let ln_m = 2.0 * u * (1.0 + u2 * (1.0 / 3.0 + u2 * (0.2 + u2 * (1.0 / 7.0 + u2 / 9.0))));
+    let y = p * (e as f64 * LN_2 + ln_m);
+    if !(y.abs() < 700.0) {
+        return y.exp();
+    }
+    // e^y = 2^k e^r, |r| ≤ ln2/2.
+    let k = (y * LOG2_E).round();
+    let r = y - k * LN_2;
+    let er = 1.0
+        + r * (1.0
+            + r / 2.0
+                * (1.0
+                    + r / 3.0
+                        * (1.0 + r / 4.0 * (1.0 + r / 5.0 * (1.0 + r / 6.0 * (1.0 + r / 7.0))))));
+    er * f64::from_bits(((k as i64 + 1023) as u64) << 52)
+}
+
+/// Smallest step allowed at time `t`.
+#[inline]
+pub(crate) fn h_min(t: f64) -> f64 {
+    1e-14 * t.abs().max(1e-3)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,52 @@
+//! Classical fixed-step fourth-order Runge–Kutta, the thesis's method (Ch. 3.2): each segment
+//! [t, t_end] is divided into ceil((t_end − t)/h_rk4) equal steps so that it lands exactly.
+
+use super::{OdeSystem, Segment, Settings, SolveError, SolverState};
+
+pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
+    st: &mut SolverState<N>,
+    sys: &S,
+    settings: &Settings,
+    seg: Segment,
+) -> Result<(), SolveError<S::Error>> {
+    let t0 = st.t;
+    let span = seg.end - t0;
+    // Guard against 0.01/0.001 = 10.000000000000002 asking for an 11th step.
+    let n = ((span / settings.h_rk4) * (1.0 - 1e-12)).ceil().max(1.0) as u64;
+    let h = span / n as f64;
+    let mut y = st.y;
+    let (mut k1, mut k2, mut k3, mut k4, mut yt) =
+        ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+    for i in 0..n {
+        let t = t0 + i as f64 * h;
+        let last = i + 1 == n;
+        let dom = |t: f64| move |error| SolveError::Domain { t, error };
+        sys.rhs(t, &y, &mut k1).map_err(dom(t))?;
+        for j in 0..N {
+            yt[j] = y[j] + 0.5 * h * k1[j];
+        }
+        let tm = seg.stage_time(t, 0.5, h, last);
+        sys.rhs(tm, &yt, &mut k2).map_err(dom(tm))?;
+        for j in 0..N {
+            yt[j] = y[j] + 0.5 * h * k2[j];
+        }
+        sys.rhs(tm, &yt, &mut k3).map_err(dom(tm))?;
+        for j in 0..N {
+            yt[j] = y[j] + h * k3[j];
+        }
+        let te = seg.stage_time(t, 1.0, h, last);
+        sys.rhs(te, &yt, &mut k4).map_err(dom(te))?;
+        for j in 0..N {
+            y[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
+        }
+        if !y.iter().all(|x| x.is_finite()) {
+            return Err(SolveError::NonFinite { t: t + h });
+        }
+    }
+    st.stats.steps += n;
+    st.stats.rhs_evals += 4 * n;
+    st.t = seg.end;
+    st.y = y;
+    st.f_cache = None;
+    Ok(())
+}

@@ -1,0 +1,282 @@
+use super::*;
+
+/// Harmonic oscillator with forcing: y'' + y = cos(2t), y(0) = 1, y'(0) = 0;
+/// exact y = (4/3) cos t − (1/3) cos 2t.
+struct Forced;
+impl OdeSystem<2> for Forced {
+    type Error = ();
+    fn rhs(&self, t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), ()> {
+        dy[0] = y[1];
+        dy[1] = -y[0] + (2.0 * t).cos();
+        Ok(())
+    }
+    fn scales(&self) -> [f64; 2] {
+        [1.0, 1.0]
+    }
+}
+fn forced_exact(t: f64) -> f64 {
+    4.0 / 3.0 * t.cos() - (2.0 * t).cos() / 3.0
+}
+
+/// Prothero–Robinson: y' = −λ (y − cos t) − sin t, exact y = cos t; stiff for large λ.
+struct Prothero(f64);
+impl OdeSystem<1> for Prothero {
+    type Error = ();
+    fn rhs(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), ()> {
+        dy[0] = -self.0 * (y[0] - t.cos()) - t.sin();
+        Ok(())
+    }
+    fn scales(&self) -> [f64; 1] {
+        [1.0]
+    }
+}
+
+/// y' = 1 for t ≥ t_b, 0 before; optionally announcing the breakpoint. Domain: y < y_max.
+struct Ramp {
+    t_b: f64,
+    announce: bool,
+    y_max: f64,
+}
+impl OdeSystem<1> for Ramp {
+    type Error = &'static str;
+    fn rhs(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), &'static str> {
+        if y[0] >= self.y_max {
+            return Err("y beyond y_max");
+        }
+        dy[0] = if t >= self.t_b { 1.0 } else { 0.0 };
+        Ok(())
+    }
+    fn scales(&self) -> [f64; 1] {
+        [1.0]
+    }
+    fn next_breakpoint(&self, t: f64) -> Option<f64> {
+        (self.announce && self.t_b > t).then_some(self.t_b)
+    }
+}
+
+fn settings(method: Method, rtol: f64) -> Settings {
+    Settings {
+        method,
+        rtol,
+        h_rk4: 1e-3,
+        ..Settings::default()
+    }
+}
+
+#[test]
+fn adaptive_methods_meet_tolerance_on_a_smooth_problem() {
+    for (method, tol) in [
+        (Method::DormandPrince, 1e-6),
+        (Method::DormandPrince, 1e-9),
+        (Method::Rosenbrock, 1e-6),
+        (Method::Rosenbrock, 1e-9),
+    ] {
+        let mut st = SolverState::new(0.0, [1.0, 0.0]);
+        st.integrate_to(&Forced, &settings(method, tol), 10.0)
+            .unwrap();
+        assert_eq!(st.t, 10.0);
+        let err = (st.y[0] - forced_exact(10.0)).abs();
+        assert!(err < 50.0 * tol, "{method:?} rtol {tol}: error {err:e}");
+        // And not absurdly over-resolved: a global error well above round-off.
+        assert!(
+            st.stats.steps < if tol > 1e-7 { 400 } else { 2000 },
+            "{method:?}: {} steps",
+            st.stats.steps
+        );
+    }
+}
+
+#[test]
+fn rk4_is_fourth_order() {
+    let run = |h: f64| {
+        let mut st = SolverState::new(0.0, [1.0, 0.0]);
+        let s = Settings {
+            method: Method::Rk4,
+            h_rk4: h,
+            ..Settings::default()
+        };
+        st.integrate_to(&Forced, &s, 5.0).unwrap();
+        assert_eq!(st.stats.steps, (5.0 / h).round() as u64);
+        (st.y[0] - forced_exact(5.0)).abs()
+    };
+    let (e1, e2) = (run(0.05), run(0.025));
+    let order = (e1 / e2).log2();
+    assert!((order - 4.0).abs() < 0.2, "observed order {order}");
+}
+
+#[test]
+fn rk4_subdivides_each_call_into_equal_steps_landing_exactly() {
+    let mut st = SolverState::new(0.0, [1.0, 0.0]);
+    let s = Settings {
+        method: Method::Rk4,
+        h_rk4: 1e-3,
+        ..Settings::default()
+    };
+    st.integrate_to(&Forced, &s, 0.01).unwrap();
+    assert_eq!(st.stats.steps, 10); // 0.01/0.001 is 10.000000000000002 in floating point
+    st.integrate_to(&Forced, &s, 0.0173).unwrap();
+    assert_eq!(st.stats.steps, 18); // ceil(7.3) = 8 more
+    assert_eq!(st.t, 0.0173);
+}
+
+#[test]
+fn rosenbrock_is_efficient_on_a_stiff_problem_where_explicit_is_not() {
+    let sys = Prothero(1e6);
+    let mut st = SolverState::new(0.0, [1.0]);
+    st.integrate_to(&sys, &settings(Method::Rosenbrock, 1e-6), 10.0)
+        .unwrap();
+    assert!((st.y[0] - 10f64.cos()).abs() < 1e-5, "y = {}", st.y[0]);
+    assert!(st.stats.steps < 300, "{} steps", st.stats.steps);
+    // Dormand–Prince is stability-limited to h ≈ 3.3/λ: it needs ~ 3e5 steps per second.
+    let mut st = SolverState::new(0.0, [1.0]);
+    let s = Settings {
+        max_steps: 50_000,
+        ..settings(Method::DormandPrince, 1e-6)
+    };
+    assert!(matches!(
+        st.integrate_to(&sys, &s, 1.0),
+        Err(SolveError::TooManySteps { .. })
+    ));
+    assert_eq!(st.t, 0.0, "failed call must not advance the state");
+}
+
+#[test]
+fn call_intervals_do_not_change_the_result() {
+    for method in [Method::DormandPrince, Method::Rosenbrock] {
+        let s = settings(method, 1e-8);
+        let mut one = SolverState::new(0.0, [1.0, 0.0]);
+        one.integrate_to(&Forced, &s, 7.3).unwrap();
+        let mut many = SolverState::new(0.0, [1.0, 0.0]);
+        for i in 1..=730 {
+            many.integrate_to(&Forced, &s, i as f64 * 0.01).unwrap();
+        }
+        let mut odd = SolverState::new(0.0, [1.0, 0.0]);
+        let mut t: f64 = 0.0;
+        let mut k = 0;
+        while t < 7.3 {
+            t = (t + [0.0073, 0.031, 0.0011][k % 3]).min(7.3);
+            odd.integrate_to(&Forced, &s, t).unwrap();
+            k += 1;
+        }
+        assert_eq!((many.t, odd.t), (7.3, 7.3));
+        let ex = forced_exact(7.3);
+        for st in [&one, &many, &odd] {
+            assert!((st.y[0] - ex).abs() < 1e-6, "{method:?}: {}", st.y[0] - ex);
+        }
+    }
+}
+
+#[test]
+fn breakpoints_are_not_stepped_across() {
+    for method in [Method::DormandPrince, Method::Rosenbrock, Method::Rk4] {
+        let sys = Ramp {
+            t_b: 0.3,
+            announce: true,
+            y_max: f64::INFINITY,
+        };
+        let mut st = SolverState::new(0.0, [0.0]);
+        st.integrate_to(&sys, &settings(method, 1e-6), 1.0).unwrap();
+        // The ramp is integrated exactly (piecewise polynomial of degree 1).
+        assert!((st.y[0] - 0.7).abs() < 1e-12, "{method:?}: {}", st.y[0]);
+        assert_eq!(st.stats.rejected, 0, "{method:?}");
+        // A breakpoint exactly at t_end: the next call starts on the right-hand side.
+        let mut st = SolverState::new(0.0, [0.0]);
+        st.integrate_to(&sys, &settings(method, 1e-6), 0.3).unwrap();
+        assert_eq!(st.y[0], 0.0, "{method:?}");
+        st.integrate_to(&sys, &settings(method, 1e-6), 0.5).unwrap();
+        assert!((st.y[0] - 0.2).abs() < 1e-12, "{method:?}");
+    }
+    // Without announcing it, the error control still copes but must reject steps.
+    let sys = Ramp {
+        t_b: 0.3,
+        announce: false,
+        y_max: f64::INFINITY,
+    };
+    let mut st = SolverState::new(0.0, [0.0]);
+    st.h = 0.1;
+    st.integrate_to(&sys, &settings(Method::DormandPrince, 1e-6), 1.0)
+        .unwrap();
+    assert!((st.y[0] - 0.7).abs() < 1e-5);
+    assert!(st.stats.rejected > 0);
+}
+
+#[test]
+fn leaving_the_domain_is_reported_and_the_state_is_kept() {
+    for method in [Method::DormandPrince, Method::Rosenbrock, Method::Rk4] {
+        let sys = Ramp {
+            t_b: 0.0,
+            announce: false,
+            y_max: 0.5,
+        };
+        let mut st = SolverState::new(0.0, [0.0]);
+        st.integrate_to(&sys, &settings(method, 1e-6), 0.25)
+            .unwrap();
+        let saved = st;
+        match st.integrate_to(&sys, &settings(method, 1e-6), 1.0) {
+            Err(SolveError::Domain { t, error }) => {
+                assert_eq!(error, "y beyond y_max");
+                assert!(t > 0.25 && t <= 0.5 + 1e-9, "{method:?}: at {t}");
+            }
+            other => panic!("{method:?}: {other:?}"),
+        }
+        assert_eq!(
+            (st.t, st.y, st.h),
+            (saved.t, saved.y, saved.h),
+            "{method:?}"
+        );
+        // Still usable afterwards.
+        st.integrate_to(&sys, &settings(method, 1e-6), 0.4).unwrap();
+        assert!((st.y[0] - 0.4).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn state_round_trips_through_plain_f64s() {
+    let s = settings(Method::DormandPrince, 1e-6);
+    let mut a = SolverState::new(0.0, [1.0, 0.0]);
+    a.integrate_to(&Forced, &s, 1.234).unwrap();
+    let img = a.to_f64s();
+    assert_eq!(img.len(), STATE_HEADER_LEN + 2);
+    let mut b = SolverState::<2>::from_f64s(&img).unwrap();
+    a.integrate_to(&Forced, &s, 3.0).unwrap();
+    b.integrate_to(&Forced, &s, 3.0).unwrap();
+    assert_eq!(a.y, b.y, "restored state must continue bit-identically");
+    assert_eq!(a.h, b.h);
+    assert!(SolverState::<2>::from_f64s(&img[..6]).is_none());
+    let mut bad = img.clone();
+    bad[5] = f64::NAN;
+    assert!(SolverState::<2>::from_f64s(&bad).is_none());
+    let mut bad = img;
+    bad[1] = -1.0;
+    assert!(SolverState::<2>::from_f64s(&bad).is_none());
+}
+
+#[test]
+fn invalid_requests_are_rejected() {
+    let mut st = SolverState::new(1.0, [1.0, 0.0]);
+    let s = settings(Method::DormandPrince, 1e-6);
+    assert!(matches!(
+        st.integrate_to(&Forced, &s, 0.5),
+        Err(SolveError::InvalidRequest(_))
+    ));
+    assert!(matches!(
+        st.integrate_to(&Forced, &s, f64::NAN),
+        Err(SolveError::InvalidRequest(_))
+    ));
+    let bad = Settings { rtol: 0.0, ..s };
+    assert!(matches!(
+        st.integrate_to(&Forced, &bad, 2.0),
+        Err(SolveError::InvalidRequest(_))
+    ));
+    let bad = Settings {
+        method: Method::Rk4,
+        h_rk4: 0.0,
+        ..s
+    };
+    assert!(matches!(
+        st.integrate_to(&Forced, &bad, 2.0),
+        Err(SolveError::InvalidRequest(_))
+    ));
+    st.integrate_to(&Forced, &s, 1.0).unwrap();
+    assert_eq!(st.stats.steps, 0);
+}
