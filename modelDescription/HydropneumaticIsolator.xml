@@ -216,7 +216,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="strut.F" valueReference="107" causality="output" variability="continuous" initial="calculated"
-      description="F: total strut force including the static load, positive pushing the mounts apart; F = F_spring + F_damping + F_friction + F_bumpstop">
+      description="F: total strut force including the static load, positive pushing the mounts apart: gas spring, orifice damping, seal friction, bump stops and floating-piston inertia (eqs. 2.15, 2.36, 2.40)">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <ScalarVariable name="strut.F_spring" valueReference="108" causality="output" variability="continuous" initial="calculated"

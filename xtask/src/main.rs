@@ -1,4 +1,91 @@
-fn main() {
-    eprintln!("xtask: not yet wired");
-    std::process::exit(2);
+//! Project tasks, run as `cargo xtask <command>` (alias in `.cargo/config.toml`):
+//! - `dist`: release build of the FMU library, then every FMU written to `dist/`;
+//! - `test`: every test: `cargo test --workspace`, `dist`, the Python venv from the pinned
+//!   requirements, then pytest on the packaged FMUs.
+
+mod dist;
+mod doc;
+mod test;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::{Command, ExitCode};
+
+#[derive(Parser)]
+#[command(name = "cargo xtask", about = "Build, package and test the hydropneumatic FMUs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Build the release library and write every FMU to dist/
+    Dist,
+    /// Run every test: cargo tests, then dist, then pytest on the FMUs (in .venv)
+    Test {
+        /// Extra arguments passed to pytest (e.g. `-- -k validate`)
+        #[arg(last = true)]
+        pytest_args: Vec<String>,
+    },
+}
+
+/// Failure of a task, with the message to print.
+pub type Result<T = ()> = std::result::Result<T, String>;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let outcome = match cli.command {
+        Task::Dist => dist::run().map(|_| ()),
+        Task::Test { pytest_args } => test::run(&pytest_args),
+    };
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root (the parent of this package).
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+}
+
+/// Cargo's target directory (`CARGO_TARGET_DIR`, else `<root>/target`).
+pub fn target_dir() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(dir) => {
+            let dir = PathBuf::from(dir);
+            if dir.is_absolute() { dir } else { root().join(dir) }
+        }
+        None => root().join("target"),
+    }
+}
+
+/// Print a progress line.
+pub fn step(message: &str) {
+    println!("==> {message}");
+}
+
+/// Run `cmd` in the workspace root, echoing it; an error names the command and its exit status.
+pub fn run_command(cmd: &mut Command) -> Result {
+    let shown = format!(
+        "{} {}",
+        cmd.get_program().to_string_lossy(),
+        cmd.get_args().map(|a| a.to_string_lossy()).collect::<Vec<_>>().join(" ")
+    );
+    println!("    $ {shown}");
+    let status = cmd.current_dir(root()).status().map_err(|e| format!("cannot run `{shown}`: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`{shown}` failed ({status})"))
+    }
+}
+
+/// The cargo that runs us (so `cargo +toolchain xtask` stays on that toolchain).
+pub fn cargo() -> Command {
+    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }

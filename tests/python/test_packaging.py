@@ -1,0 +1,171 @@
+"""Packaging-level checks of every FMU: the archive, the modelDescription, the binary's exports
+and the generated documentation, as strict importers would check them."""
+
+import html
+import pathlib
+import shutil
+import subprocess
+import sys
+import zipfile
+
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from conftest import IDENTIFIERS, binary_name, model_description_root
+
+#: Every function of the FMI 2.0 common and co-simulation API (FMI 2.0.x, sections 2.1 and 4.2).
+FMI2_CS_FUNCTIONS = [
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging",
+    "fmi2Instantiate", "fmi2FreeInstance",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
+    "fmi2Terminate", "fmi2Reset",
+    "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString",
+    "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
+    "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep", "fmi2CancelStep",
+    "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+]
+
+#: The public interface of issue 2 (names are the interface: a rename must fail here).
+STRUT_SHARED = [
+    "strut.A_p", "strut.alpha", "strut.M_fp", "strut.rho", "strut.n_orifices", "strut.C_d",
+    "strut.A_o", "strut.F_f", "strut.F_cf", "strut.dv_p", "strut.P_g1", "strut.V_g1",
+    "strut.gamma", "strut.P_at", "strut.K_s", "strut.d_1", "strut.d_2", "strut.fluid",
+    "strut.beta", "strut.V_1", "strut.V_2", "strut.dp_laminar",
+    "strut.p_gas", "strut.p_1", "strut.p_2", "strut.Q_orifice", "strut.V_gas", "strut.z_fp",
+    "strut.F", "strut.F_spring", "strut.F_damping", "strut.F_friction", "strut.F_bumpstop",
+    "strut.s", "strut.v", "strut.cavitation",
+    "solver.method", "solver.h_rk4", "solver.h_max",
+]
+INTERFACE = {
+    "HydropneumaticStrut": STRUT_SHARED + ["s", "v", "a", "F_static", "F_dyn"],
+    "HydropneumaticIsolator": STRUT_SHARED + [
+        "M", "spring", "excitation.kind", "excitation.Z", "excitation.nu", "excitation.omega_o",
+        "excitation.f", "excitation.t_0", "z_o", "v_o", "a_o",
+        "z_p", "v_p", "a_p", "z_base", "v_base", "a_base",
+    ],
+}
+
+
+def test_fmpy_validation_finds_no_problem(fmu):
+    assert validate_fmu(str(fmu)) == []
+
+
+def fmutool() -> str:
+    """The fmutool script of the venv running the tests (else the one on PATH)."""
+    beside = pathlib.Path(sys.executable).parent / "fmutool"
+    found = str(beside) if beside.exists() else shutil.which("fmutool")
+    assert found, "fmutool (fmu-manipulation-toolbox) is not installed"
+    return found
+
+
+def test_fmutool_check_passes(fmu):
+    run = subprocess.run([fmutool(), "-input", str(fmu), "-check"], capture_output=True, text=True)
+    output = run.stdout + run.stderr
+    assert run.returncode == 0, output
+    # Both checkers must have run and passed (a CLI that skipped -check would also exit 0).
+    assert "compliant with FMI-2.0" in output, output
+    assert "No semantic error" in output, output
+
+
+def test_archive_holds_exactly_the_fmu_files(fmu):
+    identifier = fmu.stem
+    with zipfile.ZipFile(fmu) as z:
+        assert z.testzip() is None
+        names = set(z.namelist())
+    assert names == {"modelDescription.xml", binary_name(identifier), "documentation/index.html"}
+
+
+def test_model_description_declares_the_interface_of_issue_2(fmu):
+    md = read_model_description(str(fmu))
+    names = [v.name for v in md.modelVariables]
+    assert sorted(names) == sorted(INTERFACE[fmu.stem])
+    assert md.fmiVersion == "2.0"
+    assert md.coSimulation.modelIdentifier == fmu.stem
+    assert md.modelExchange is None
+    assert md.guid.startswith("{") and md.guid.endswith("}") and len(md.guid) == 38
+
+
+CAPABILITIES = {
+    "canHandleVariableCommunicationStepSize": "true",
+    "canGetAndSetFMUstate": "true",
+    "canSerializeFMUstate": "true",
+    "canInterpolateInputs": "true",
+    "maxOutputDerivativeOrder": "1",
+    "canNotUseMemoryManagementFunctions": "true",
+    "canBeInstantiatedOnlyOncePerProcess": "false",
+    "needsExecutionTool": "false",
+}
+
+
+def test_capability_flags_are_declared(fmu):
+    # Read the attribute text itself: fmpy defaults a missing flag to false.
+    cs = model_description_root(fmu).find("CoSimulation")
+    assert cs is not None
+    declared = {k: cs.get(k) for k in CAPABILITIES}
+    assert declared == CAPABILITIES
+
+
+def test_model_structure_lists_every_output(fmu):
+    root = model_description_root(fmu)
+    variables = root.find("ModelVariables").findall("ScalarVariable")
+    outputs = [i + 1 for i, v in enumerate(variables) if v.get("causality") == "output"]
+    structure = root.find("ModelStructure")
+    listed = [int(u.get("index")) for u in structure.find("Outputs").findall("Unknown")]
+    initial = [int(u.get("index")) for u in structure.find("InitialUnknowns").findall("Unknown")]
+    assert listed == outputs
+    assert initial == outputs  # every output is initial="calculated"; no calculatedParameter
+
+
+def defined_symbols(library: pathlib.Path) -> set:
+    assert shutil.which("nm"), "binutils' nm is needed to list the exported symbols"
+    run = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True, text=True, check=True)
+    return {line.split()[-1] for line in run.stdout.splitlines() if line.strip()}
+
+
+def extract_binary(fmu: pathlib.Path, tmp_path: pathlib.Path) -> pathlib.Path:
+    with zipfile.ZipFile(fmu) as z:
+        return pathlib.Path(z.extract(binary_name(fmu.stem), tmp_path))
+
+
+def test_binary_exports_every_fmi2_cs_function(fmu, tmp_path):
+    symbols = defined_symbols(extract_binary(fmu, tmp_path))
+    missing = [f for f in FMI2_CS_FUNCTIONS if f not in symbols]
+    assert missing == []
+
+
+def test_binary_carries_the_guid_of_its_model_description(fmu, tmp_path):
+    # The XML is generated by the (debug) build that runs xtask, the binary by the release build:
+    # the instantiate check only works if both builds derived the same GUID.
+    guid = model_description_root(fmu).get("guid")
+    assert guid.encode() in extract_binary(fmu, tmp_path).read_bytes()
+
+
+def test_every_fmu_shares_one_binary():
+    binaries = []
+    for identifier in IDENTIFIERS:
+        from conftest import fmu_path
+        with zipfile.ZipFile(fmu_path(identifier)) as z:
+            binaries.append(z.read(binary_name(identifier)))
+    assert all(b == binaries[0] for b in binaries)
+
+
+def test_documentation_lists_every_variable(fmu):
+    with zipfile.ZipFile(fmu) as z:
+        page = z.read("documentation/index.html").decode("utf-8")
+    md = read_model_description(str(fmu))
+    assert page.startswith("<!DOCTYPE html>")
+    assert md.guid in page
+    for v in md.modelVariables:
+        cell = f'<td class="name">{html.escape(v.name)}</td>'
+        assert page.count(cell) == 1, f"{v.name} not listed once in documentation/index.html"
+        if v.description:
+            assert v.description in html.unescape(page), v.name
+    # The thesis equations the model implements are cited.
+    for eq in ["2.5", "2.7", "2.18", "2.33"]:
+        assert eq in page, eq
