@@ -11,6 +11,9 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 /// Problems found so far, each already naming what it is about.
 type Problems = Vec<String>;
 
+/// Checks a (unit, displayUnit) pair of the thing named by the `&str` against UnitDefinitions.
+type UnitCheck<'a> = dyn Fn(&mut Problems, &str, &Option<String>, &Option<String>) + 'a;
+
 /// FMI 2.0 causality × variability table (spec section 2.2.7): `Ok((default initial, allowed
 /// initials))` for a legal combination (`None` default: `initial` must not be given), `Err(why)`
 /// otherwise.
@@ -409,7 +412,7 @@ fn check_variable(
     sv: &ScalarVariable,
     enums: &[EnumType],
     numeric_types: &HashMap<String, NumericType>,
-    check_unit: &dyn Fn(&mut Problems, &str, &Option<String>, &Option<String>),
+    check_unit: &UnitCheck,
 ) -> Result<Variable, Problems> {
     let mut p = Vec::new();
     let name = match &sv.name {

@@ -9,12 +9,18 @@ use quick_xml::Reader;
 use std::collections::HashMap;
 use std::fmt::Write;
 
+/// An enumeration type: name, description, items (name, value, description).
+struct EnumDoc {
+    name: String,
+    description: String,
+    items: Vec<(String, i64, String)>,
+}
+
 /// What the table needs beyond `ModelInfo`, read from the final modelDescription.xml.
 #[derive(Default)]
 struct Extras {
     model_description: String,
-    /// Enumeration type → items (name, value, description).
-    enums: Vec<(String, String, Vec<(String, i64, String)>)>,
+    enums: Vec<EnumDoc>,
     /// Variable name → (declaredType, displayUnit).
     declared_type: HashMap<String, String>,
     display_unit: HashMap<String, String>,
@@ -40,13 +46,17 @@ fn extras(xml: &str) -> Result<Extras> {
             Event::Start(e) | Event::Empty(e) => match e.name().as_ref() {
                 b"fmiModelDescription" => x.model_description = attr(&e, "description")?.unwrap_or_default(),
                 b"SimpleType" => {
-                    x.enums.push((attr(&e, "name")?.unwrap_or_default(), attr(&e, "description")?.unwrap_or_default(), Vec::new()));
+                    x.enums.push(EnumDoc {
+                        name: attr(&e, "name")?.unwrap_or_default(),
+                        description: attr(&e, "description")?.unwrap_or_default(),
+                        items: Vec::new(),
+                    });
                     current_type = Some(x.enums.len() - 1);
                 }
                 b"Item" => {
                     if let Some(t) = current_type {
                         let value = attr(&e, "value")?.unwrap_or_default().parse().unwrap_or(0);
-                        x.enums[t].2.push((attr(&e, "name")?.unwrap_or_default(), value, attr(&e, "description")?.unwrap_or_default()));
+                        x.enums[t].items.push((attr(&e, "name")?.unwrap_or_default(), value, attr(&e, "description")?.unwrap_or_default()));
                     }
                 }
                 b"ScalarVariable" => current_var = attr(&e, "name")?,
@@ -73,7 +83,7 @@ fn extras(xml: &str) -> Result<Extras> {
             _ => {}
         }
     }
-    x.enums.retain(|(_, _, items)| !items.is_empty());
+    x.enums.retain(|e| !e.items.is_empty());
     Ok(x)
 }
 
@@ -116,8 +126,8 @@ fn start(v: &VarInfo, x: &Extras) -> String {
             let item = x
                 .declared_type
                 .get(v.name)
-                .and_then(|t| x.enums.iter().find(|(n, _, _)| n == t))
-                .and_then(|(_, _, items)| items.iter().find(|(_, val, _)| *val == v.start as i64))
+                .and_then(|t| x.enums.iter().find(|e| &e.name == t))
+                .and_then(|e| e.items.iter().find(|(_, val, _)| *val == v.start as i64))
                 .map(|(name, _, _)| format!(" ({name})"))
                 .unwrap_or_default();
             format!("{}{item}", v.start as i64)
@@ -210,9 +220,9 @@ code, .name {{ font-family: monospace; }}
 
     if !x.enums.is_empty() {
         h.push_str("<h2>Enumerations</h2>\n<table>\n<tr><th>type</th><th>value</th><th>item</th><th>description</th></tr>\n");
-        for (name, description, items) in &x.enums {
-            for (i, (item, value, item_description)) in items.iter().enumerate() {
-                let first = if i == 0 { format!("{} <br><small>{}</small>", esc(name), esc(description)) } else { String::new() };
+        for e in &x.enums {
+            for (i, (item, value, item_description)) in e.items.iter().enumerate() {
+                let first = if i == 0 { format!("{} <br><small>{}</small>", esc(&e.name), esc(&e.description)) } else { String::new() };
                 let _ = writeln!(h, "<tr><td>{first}</td><td>{value}</td><td class=\"name\">{}</td><td>{}</td></tr>", esc(item), esc(item_description));
             }
         }
