@@ -1,0 +1,204 @@
+//! `fmi2Instantiate` / `fmi2FreeInstance` and what an instance owns.
+//!
+//! The instance copies everything it keeps (instance name, callbacks, decoded resource path):
+//! the host may free its strings right after `fmi2Instantiate` returns.
+
+use std::ffi::{c_int, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+use super::guard::{self, FmiState, Func};
+use super::logger::Logger;
+use super::slave::{validate_info, Slave};
+use super::types::*;
+use crate::models::Entry;
+
+/// One FMU instance; `fmi2Component` points to it.
+pub struct Instance {
+    pub log: Logger,
+    pub state: FmiState,
+    pub slave: Slave,
+    /// Decoded `fmuResourceLocation` (`None` when the host passed NULL or an empty string).
+    pub resource_dir: Option<PathBuf>,
+    pub visible: bool,
+    /// `loggingOn` of `fmi2Instantiate`, restored by `fmi2Reset`.
+    pub logging_on: bool,
+}
+
+/// Categories for messages written before the model is known (wrong GUID …).
+const PRE_MODEL_CATEGORIES: &[&str] = &["logStatusError", "logStatusWarning"];
+
+/// Borrow a C string argument; `None` for NULL.
+///
+/// # Safety
+/// `s` is NULL or a NUL-terminated string valid for the call.
+pub unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        return None;
+    }
+    Some(match unsafe { CStr::from_ptr(s) }.to_str() {
+        Ok(t) => t,
+        Err(_) => "<not UTF-8>",
+    })
+}
+
+/// `fmi2Instantiate` over a registry (the exported function passes `crate::models::MODELS`).
+///
+/// # Safety
+/// Pointer arguments are NULL or valid as FMI 2.0 §2.1.5 requires.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate(
+    registry: &'static [Entry],
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // Without callbacks there is nobody to tell why; FMI 2.0 requires them.
+    let Some(functions) = (unsafe { functions.as_ref() }).copied() else {
+        return std::ptr::null_mut();
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| unsafe {
+        build(registry, instance_name, fmu_type, guid, resource_location, functions, visible, logging_on)
+    }));
+    match result {
+        Ok(Some(instance)) => Box::into_raw(Box::new(instance)) as fmi2Component,
+        Ok(None) => std::ptr::null_mut(),
+        Err(payload) => {
+            let mut log = Logger::new(functions.logger, functions.component_environment, "", PRE_MODEL_CATEGORIES, false);
+            log.error(&format!("fmi2Instantiate: internal error (panic: {})", guard::panic_text(payload.as_ref())));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn build(
+    registry: &'static [Entry],
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> Option<Instance> {
+    let name = unsafe { c_str(instance_name) };
+    let env = functions.component_environment;
+    let mut early = Logger::new(functions.logger, env, name.unwrap_or(""), PRE_MODEL_CATEGORIES, false);
+    let fail = |log: &mut Logger, msg: String| {
+        log.error(&format!("fmi2Instantiate: {msg}"));
+        None
+    };
+    let name = match name {
+        None => return fail(&mut early, "instanceName is NULL".into()),
+        Some(n) if n.trim().is_empty() => return fail(&mut early, "instanceName is empty".into()),
+        Some(n) => n,
+    };
+    let Some(guid) = (unsafe { c_str(guid) }) else {
+        return fail(&mut early, "fmuGUID is NULL".into());
+    };
+    let Some(entry) = registry.iter().find(|e| e.info.guid == guid) else {
+        let known: Vec<String> = registry.iter().map(|e| format!("{} {}", e.info.identifier, e.info.guid)).collect();
+        let known = if known.is_empty() { "none".to_string() } else { known.join(", ") };
+        return fail(&mut early, format!("GUID {guid} is not a model of this binary (it serves: {known})"));
+    };
+    let info = entry.info;
+    let mut log = Logger::new(functions.logger, env, name, info.log_categories, logging_on != FMI2_FALSE);
+    if fmu_type != FMI2_CO_SIMULATION {
+        let ty = if fmu_type == FMI2_MODEL_EXCHANGE { "fmi2ModelExchange".to_string() } else { format!("{fmu_type}") };
+        return fail(&mut log, format!("fmuType {ty} is not supported: {} is a co-simulation FMU", info.identifier));
+    }
+    let model = (entry.factory)();
+    if model.info().guid != info.guid {
+        return fail(&mut log, format!("registry entry {} builds a model with GUID {}", info.guid, model.info().guid));
+    }
+    if let Err(e) = validate_info(info) {
+        return fail(&mut log, e);
+    }
+    let resource_dir = match unsafe { c_str(resource_location) } {
+        None => None,
+        Some(uri) => match resource_path(uri) {
+            Ok(p) => p,
+            Err(e) => {
+                // Our models read no resources, so an unusable location is not fatal.
+                log.emit(super::logger::Kind::Warning, &format!("fmi2Instantiate: {e}; continuing without resources"));
+                None
+            }
+        },
+    };
+    Some(Instance {
+        log,
+        state: FmiState::Instantiated,
+        slave: Slave::new(model),
+        resource_dir,
+        visible: visible != FMI2_FALSE,
+        logging_on: logging_on != FMI2_FALSE,
+    })
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// `c` is NULL or a live instance, not used after this call.
+pub unsafe fn free(c: fmi2Component) {
+    let Some(inst) = (unsafe { (c as *mut Instance).as_mut() }) else { return };
+    if !Func::FreeInstance.rule().allows(inst.state) {
+        let msg = guard::illegal_call_message(Func::FreeInstance, inst.state);
+        inst.log.error(&msg);
+        return;
+    }
+    // Dropping runs model destructors: keep a panic there on our side of the ABI.
+    let _ = catch_unwind(AssertUnwindSafe(|| drop(unsafe { Box::from_raw(c as *mut Instance) })));
+}
+
+/// Decode `fmuResourceLocation` into a directory path.
+///
+/// Accepts `file:///abs/path`, `file:/abs/path`, `file://localhost/abs/path` (percent-encoded
+/// per RFC 3986) and the empty string (→ `None`). Anything else is an error.
+pub fn resource_path(uri: &str) -> Result<Option<PathBuf>, String> {
+    if uri.is_empty() {
+        return Ok(None);
+    }
+    let rest = uri
+        .strip_prefix("file://localhost/")
+        .or_else(|| uri.strip_prefix("file:///"))
+        .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')))
+        .ok_or_else(|| format!("fmuResourceLocation \"{uri}\" is not a local file URI (file:///…)"))?;
+    let bytes: Vec<u8> = percent_encoding::percent_decode_str(rest).collect();
+    let mut path = Vec::with_capacity(bytes.len() + 1);
+    path.push(b'/');
+    path.extend_from_slice(&bytes);
+    Ok(Some(bytes_to_path(path)))
+}
+
+#[cfg(unix)]
+fn bytes_to_path(bytes: Vec<u8>) -> PathBuf {
+    use std::os::unix::ffi::OsStringExt;
+    PathBuf::from(std::ffi::OsString::from_vec(bytes))
+}
+
+#[cfg(not(unix))]
+fn bytes_to_path(bytes: Vec<u8>) -> PathBuf {
+    // `file:///C:/dir` → `C:/dir`.
+    let s = String::from_utf8_lossy(&bytes).into_owned();
+    let s = match s.as_bytes() {
+        [b'/', d, b':', ..] if d.is_ascii_alphabetic() => s[1..].to_string(),
+        _ => s,
+    };
+    PathBuf::from(s)
+}
+
+impl Instance {
+    /// `fmi2SetDebugLogging` with the host's category strings.
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[fmi2String]) -> guard::Outcome {
+        let mut names = Vec::with_capacity(categories.len());
+        for (k, &p) in categories.iter().enumerate() {
+            names.push(unsafe { c_str(p) }.ok_or_else(|| guard::Fail::rejected(format!("categories[{k}] is NULL")))?);
+        }
+        self.log.set_debug_logging(logging_on, &names).map_err(guard::Fail::rejected)
+    }
+}
