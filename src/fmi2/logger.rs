@@ -83,7 +83,8 @@ impl Logger {
         let mut logger = Logger {
             callback,
             env,
-            instance_name: escape(instance_name),
+            // An argument, not a format: no escaping, only NUL bytes made visible.
+            instance_name: CString::new(instance_name.replace('\0', "\\0")).expect("no NUL"),
             categories,
             category_names: categories.iter().map(|c| escape(c)).collect(),
             enabled: vec![false; categories.len()],

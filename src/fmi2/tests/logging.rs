@@ -1,0 +1,103 @@
+//! The host logger: escaping, categories, loggingOn, fmi2SetDebugLogging, NULL logger.
+
+use super::model::vr;
+use super::*;
+use crate::fmi2::logger::escape;
+
+#[test]
+fn percent_signs_are_escaped_and_nothing_else_changes() {
+    assert_eq!(escape("100% of 5%s").to_str().unwrap(), "100%% of 5%%s");
+    assert_eq!(escape("a\0b").to_str().unwrap(), "a\\0b");
+    let f = in_state(FmiState::StepComplete);
+    assert_eq!(f.step(0.0, 0.5), Status::Ok);
+    let rec = f.records().into_iter().find(|r| r.category == "logAll").expect("logAll message");
+    assert_eq!(rec.raw, "step 1 done: 100%% of h = 0.5");
+    assert_eq!(rec.text(), "step 1 done: 100% of h = 0.5");
+    assert_eq!(rec.instance, "inst%1", "the instance name is passed as an argument, unescaped");
+}
+
+#[test]
+fn logging_off_passes_only_errors() {
+    let f = Fmu::with_guid(super::model::INFO.guid, false);
+    assert_eq!(f.set_real(vr::K, 60.0), Status::Ok); // warns at exit
+    f.setup(0.0);
+    unsafe { fmi2EnterInitializationMode(f.c) };
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Status::Ok, "an unshown warning is no fmi2Warning");
+    assert_eq!(f.step(0.0, 0.1), Status::Ok);
+    assert!(f.records().is_empty(), "{:?}", f.texts());
+    assert_eq!(f.set_real(vr::K, 1.0), Status::Error);
+    let recs = f.records();
+    assert_eq!(recs.len(), 1);
+    assert_eq!(recs[0].category, "logStatusError");
+}
+
+#[test]
+fn set_debug_logging_selects_categories() {
+    let f = in_state(FmiState::StepComplete);
+    let cats = [c"logEvents".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, FMI2_TRUE, 1, cats.as_ptr()) }, Status::Ok);
+    // x crosses x_max = 10 → an event; the logAll step message is filtered.
+    assert_eq!(f.set_real(vr::U, 30.0), Status::Ok);
+    assert_eq!(f.step(0.0, 2.0), Status::Ok, "{:?}", f.texts());
+    let recs = f.records();
+    assert!(!recs.is_empty());
+    assert!(recs.iter().all(|r| r.category == "logEvents"), "{recs:?}");
+    assert!(recs[0].text().starts_with("saturated = true at t = 2"));
+    // Errors are off too now: only logEvents was asked for.
+    f.clear_log();
+    assert_eq!(f.set_real(vr::K, 1.0), Status::Error);
+    assert!(f.records().is_empty());
+    // Switching everything off, then all on.
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, FMI2_FALSE, 0, std::ptr::null()) }, Status::Ok);
+    assert_eq!(f.step(2.0, 0.1), Status::Ok);
+    assert!(f.records().is_empty());
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, FMI2_TRUE, 0, std::ptr::null()) }, Status::Ok);
+    assert_eq!(f.step(2.1, 0.1), Status::Ok);
+    assert!(f.records().iter().any(|r| r.category == "logAll"));
+    // Switching one off leaves the others.
+    let all = [c"logAll".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, FMI2_FALSE, 1, all.as_ptr()) }, Status::Ok);
+    f.clear_log();
+    assert_eq!(f.set_real(vr::K, 1.0), Status::Error);
+    assert_eq!(f.records().len(), 1);
+    assert_eq!(f.step(2.2, 0.1), Status::Ok);
+    assert_eq!(f.records().len(), 1, "logAll is off");
+}
+
+#[test]
+fn unknown_categories_are_rejected_without_effect() {
+    let f = in_state(FmiState::StepComplete);
+    let cats = [c"logEvents".as_ptr(), c"logNonsense".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, FMI2_TRUE, 2, cats.as_ptr()) }, Status::Error);
+    assert!(f.logged("fmi2SetDebugLogging: unknown log category \"logNonsense\"; this FMU declares logEvents, logStatusWarning, logStatusDiscard, logStatusError, logAll"));
+    f.clear_log();
+    assert_eq!(f.step(0.0, 0.1), Status::Ok);
+    assert!(f.records().iter().any(|r| r.category == "logAll"), "filters unchanged");
+}
+
+#[test]
+fn only_declared_categories_are_used() {
+    // The other test model declares only logStatusError: warnings and step messages vanish,
+    // errors go out.
+    let f = Fmu::with_guid(super::model::OTHER_INFO.guid, true);
+    assert_eq!(f.set_real(vr::K, 60.0), Status::Ok);
+    f.init();
+    assert_eq!(f.step(0.0, 0.1), Status::Ok);
+    assert!(f.records().is_empty(), "{:?}", f.texts());
+    assert_eq!(f.set_real(vr::K, 1.0), Status::Error);
+    assert!(f.records().iter().all(|r| r.category == "logStatusError"));
+    assert_eq!(f.records().len(), 1);
+}
+
+#[test]
+fn a_null_logger_is_never_called() {
+    let host = Box::<Host>::default();
+    let c = Fmu::instantiate_raw(&host, "quiet", super::model::INFO.guid, c"", true, false);
+    assert!(!c.is_null());
+    let f = Fmu { c, host };
+    assert_eq!(f.set_real(vr::K, -5.0), Status::Error);
+    assert_eq!(f.step(0.0, 1.0), Status::Error);
+    f.init();
+    assert_eq!(f.step(0.0, 1.0), Status::Ok);
+    assert!(f.records().is_empty());
+}
