@@ -1,6 +1,8 @@
 //! One file per FMU: glue between physics and the model contract.
 
 pub mod generated;
+pub mod isolator;
+pub mod strut;
 
 use crate::model::ModelInfo;
 

@@ -1,0 +1,383 @@
+//! HydropneumaticIsolator FMU: the base-excited single-DOF rig of Fig. 2.5b
+//! (`crate::physics::isolator`), with the hydropneumatic strut or the linear comparator, driven
+//! by an analytic excitation (Ch. 3.3) or by the base-motion inputs z_o, v_o, a_o.
+
+use crate::model::{
+    state_bytes, Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo,
+};
+use crate::models::strut::{
+    get_solver, put_solver, solve_error, solver_settings, strut_output_by_slot, strut_params,
+    write_strut_outputs, HeldInputs, Watch,
+};
+use crate::physics::excitation::{BaseMotion, BaseState, Excitation, LinearBase};
+use crate::physics::isolator::{
+    Isolator as IsolatorPhysics, Isolator1Dof, IsolatorCompressible, IsolatorOutputs, Spring,
+};
+use crate::physics::strut::DomainError;
+use crate::solver::{OdeSystem, Settings, SolverState};
+
+#[allow(clippy::all)]
+pub mod gen {
+    include!(concat!(env!("OUT_DIR"), "/HydropneumaticIsolator.rs"));
+}
+
+/// Where the base motion comes from during a step.
+enum Base {
+    Analytic(Excitation),
+    Inputs(LinearBase),
+}
+
+impl BaseMotion for Base {
+    #[inline]
+    fn at(&self, t: f64) -> BaseState {
+        match self {
+            Base::Analytic(e) => e.at(t),
+            Base::Inputs(l) => l.at(t),
+        }
+    }
+    fn next_breakpoint(&self, t: f64) -> Option<f64> {
+        match self {
+            Base::Analytic(e) => e.next_breakpoint(t),
+            Base::Inputs(_) => None,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+enum State {
+    /// Incompressible or linear spring: (z_p, v_p).
+    OneDof(SolverState<2>),
+    /// Compressible fluid: (z_p, v_p, z_fp, u_fp, p_1, p_2).
+    Compressible(SolverState<6>),
+}
+
+impl State {
+    fn t(&self) -> f64 {
+        match self {
+            State::OneDof(s) => s.t,
+            State::Compressible(s) => s.t,
+        }
+    }
+}
+
+/// The HydropneumaticIsolator model.
+#[derive(Debug, Clone)]
+pub struct Isolator {
+    iso: IsolatorPhysics,
+    /// `None`: base motion from the inputs.
+    excitation: Option<Excitation>,
+    settings: Settings,
+    state: State,
+    /// Inputs (z_o, v_o, a_o).
+    held: HeldInputs<3>,
+    watch: Watch,
+}
+
+/// Time step of the central differences of `output_derivative`, s.
+const DT_DER: f64 = 1e-7;
+
+fn excitation_from(values: &Values) -> Result<Option<Excitation>, ModelError> {
+    use gen::enums::excitation_kind as k;
+    use gen::real as r;
+    let v = &values.reals;
+    let (z, nu, omega_o, f, t_0) = (
+        v[r::EXCITATION_Z],
+        v[r::EXCITATION_NU],
+        v[r::EXCITATION_OMEGA_O],
+        v[r::EXCITATION_F],
+        v[r::EXCITATION_T_0],
+    );
+    let positive = |name: &str, x: f64, unit: &str| {
+        if x > 0.0 && x.is_finite() {
+            Ok(())
+        } else {
+            Err(ModelError::error(format!(
+                "parameter {name} = {x} is invalid: valid range > 0 {unit}"
+            )))
+        }
+    };
+    let kind = values.integers[gen::integer::EXCITATION_KIND];
+    if kind != k::INPUT && !(z.is_finite() && t_0.is_finite()) {
+        return Err(ModelError::error(format!(
+            "parameters excitation.Z = {z}, excitation.t_0 = {t_0} must be finite"
+        )));
+    }
+    match kind {
+        x if x == k::INPUT => Ok(None),
+        x if x == k::ROUNDED_STEP || x == k::ROUNDED_PULSE => {
+            positive("excitation.nu", nu, "")?;
+            positive("excitation.omega_o", omega_o, "rad/s")?;
+            Ok(Some(if x == k::ROUNDED_STEP {
+                Excitation::RoundedStep { z, nu, omega_o, t_0 }
+            } else {
+                Excitation::RoundedPulse { z, nu, omega_o, t_0 }
+            }))
+        }
+        x if x == k::HARMONIC => {
+            positive("excitation.f", f, "Hz")?;
+            Ok(Some(Excitation::Harmonic { z, f, t_0 }))
+        }
+        x => Err(ModelError::error(format!(
+            "parameter excitation.kind = {x} is invalid: valid items 1 (input), 2 (rounded_step), 3 (rounded_pulse), 4 (harmonic)"
+        ))),
+    }
+}
+
+impl Isolator {
+    fn inputs_now(&self, values: &Values) -> [f64; 3] {
+        let r = &values.reals;
+        self.held
+            .current([r[gen::real::Z_O], r[gen::real::V_O], r[gen::real::A_O]])
+    }
+
+    /// Base motion at the state's time `t` shifted by `dt`.
+    fn base_at(&self, values: &Values, dt: f64) -> BaseState {
+        match &self.excitation {
+            Some(e) => e.at(self.state.t() + dt),
+            None => {
+                let u = self.inputs_now(values);
+                BaseState {
+                    z: u[0] + u[1] * dt,
+                    v: u[1] + u[2] * dt,
+                    a: u[2] + self.held.der[2] * dt,
+                }
+            }
+        }
+    }
+
+    /// Outputs with the state moved `dt` along its derivative.
+    fn eval(&self, values: &Values, dt: f64) -> Result<IsolatorOutputs, DomainError> {
+        let b0 = self.base_at(values, 0.0);
+        let b = self.base_at(values, dt);
+        match &self.state {
+            State::OneDof(st) => {
+                let mut y = st.y;
+                if dt != 0.0 {
+                    let a = self.iso.accel_1dof(&y, &b0)?;
+                    y = [y[0] + y[1] * dt, y[1] + a * dt];
+                }
+                self.iso.outputs_1dof(&y, &b)
+            }
+            State::Compressible(st) => {
+                let mut y = st.y;
+                if dt != 0.0 {
+                    let base = Base::Inputs(LinearBase {
+                        t_c: 0.0,
+                        at_c: b0,
+                        der: BaseState::default(),
+                    });
+                    let mut dy = [0.0; 6];
+                    IsolatorCompressible::new(&self.iso, &base).rhs(0.0, &y, &mut dy)?;
+                    for i in 0..6 {
+                        y[i] += dy[i] * dt;
+                    }
+                }
+                self.iso.outputs_compressible(&y, &b)
+            }
+        }
+    }
+}
+
+impl Model for Isolator {
+    fn info() -> &'static ModelInfo {
+        &gen::INFO
+    }
+
+    fn initialize(
+        values: &Values,
+        experiment: &Experiment,
+        log: &mut dyn Log,
+    ) -> Result<Self, ModelError> {
+        use gen::enums::spring;
+        let params = strut_params!(gen, values)?;
+        let spring = match values.integers[gen::integer::SPRING] {
+            x if x == spring::HYDROPNEUMATIC => Spring::Hydropneumatic,
+            x if x == spring::LINEAR => Spring::Linear,
+            x => {
+                return Err(ModelError::error(format!(
+                    "parameter spring = {x} is invalid: valid items 1 (hydropneumatic), 2 (linear)"
+                )))
+            }
+        };
+        let m = values.reals[gen::real::M];
+        let (iso, warnings) = IsolatorPhysics::new(m, &params, spring).map_err(|e| {
+            // M is the rig's own parameter; the others are the strut's.
+            ModelError::error(e.message(if e.name == "M" { "" } else { "strut." }))
+        })?;
+        for w in &warnings {
+            log.warning(w);
+        }
+        let excitation = excitation_from(values)?;
+        let mut settings = solver_settings!(gen, values, experiment, iso.is_compressible())?;
+        settings.same_system = excitation.is_some();
+        let t0 = experiment.start_time;
+        let state = if iso.is_compressible() {
+            State::Compressible(SolverState::new(t0, iso.rest_state_compressible()))
+        } else {
+            State::OneDof(SolverState::new(t0, [0.0; 2]))
+        };
+        let r = &values.reals;
+        let u = [r[gen::real::Z_O], r[gen::real::V_O], r[gen::real::A_O]];
+        let mut model = Isolator {
+            iso,
+            excitation,
+            settings,
+            state,
+            held: HeldInputs {
+                raw: u,
+                end: u,
+                der: [0.0; 3],
+            },
+            watch: Watch::default(),
+        };
+        let o = model
+            .eval(values, 0.0)
+            .map_err(|e| ModelError::error(format!("at the initial state: {e}")))?;
+        model.watch.update(t0, &o.strut, log);
+        Ok(model)
+    }
+
+    fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        values: &Values,
+        inputs: &InputSignal<'_>,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
+        use gen::real as r;
+        let t_end = t + h;
+        let raw = [
+            inputs.reals[r::Z_O],
+            inputs.reals[r::V_O],
+            inputs.reals[r::A_O],
+        ];
+        let der = [inputs.der(r::Z_O), inputs.der(r::V_O), inputs.der(r::A_O)];
+        let end = [
+            inputs.real(r::Z_O, t_end),
+            inputs.real(r::V_O, t_end),
+            inputs.real(r::A_O, t_end),
+        ];
+        let base = match self.excitation {
+            Some(e) => Base::Analytic(e),
+            None => {
+                if !end.iter().all(|x| x.is_finite()) {
+                    return Err(ModelError::error(format!(
+                        "the inputs extrapolated to t = {t_end} s are not finite"
+                    )));
+                }
+                Base::Inputs(LinearBase {
+                    t_c: inputs.t_c,
+                    at_c: BaseState {
+                        z: raw[0],
+                        v: raw[1],
+                        a: raw[2],
+                    },
+                    der: BaseState {
+                        z: der[0],
+                        v: der[1],
+                        a: der[2],
+                    },
+                })
+            }
+        };
+        let mut state = self.state;
+        match &mut state {
+            State::OneDof(st) => {
+                st.t = t;
+                st.integrate_to(&Isolator1Dof::new(&self.iso, &base), &self.settings, t_end)
+                    .map_err(solve_error)?;
+            }
+            State::Compressible(st) => {
+                st.t = t;
+                st.integrate_to(
+                    &IsolatorCompressible::new(&self.iso, &base),
+                    &self.settings,
+                    t_end,
+                )
+                .map_err(solve_error)?;
+            }
+        }
+        let mut next = self.clone();
+        next.state = state;
+        next.held = HeldInputs { raw, end, der };
+        let o = next
+            .eval(values, 0.0)
+            .map_err(|e| ModelError::discard(format!("at t = {t_end} s: {e}")))?;
+        next.watch.update(t_end, &o.strut, log);
+        *self = next;
+        Ok(())
+    }
+
+    fn outputs(&self, values: &mut Values) {
+        use gen::real as r;
+        let Ok(o) = self.eval(values, 0.0) else {
+            return;
+        };
+        write_strut_outputs!(gen, values, &o.strut, o.s, o.v);
+        let v = &mut values.reals;
+        v[r::Z_P] = o.z_p;
+        v[r::V_P] = o.v_p;
+        v[r::A_P] = o.a_p;
+        v[r::Z_BASE] = o.base.z;
+        v[r::V_BASE] = o.base.v;
+        v[r::A_BASE] = o.base.a;
+    }
+
+    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+        use gen::real as r;
+        let pick = |o: &IsolatorOutputs| -> Option<f64> {
+            match var.slot {
+                r::Z_P => Some(o.z_p),
+                r::V_P => Some(o.v_p),
+                r::A_P => Some(o.a_p),
+                r::Z_BASE => Some(o.base.z),
+                r::V_BASE => Some(o.base.v),
+                r::A_BASE => Some(o.base.a),
+                slot => strut_output_by_slot!(gen, slot, &o.strut, o.s, o.v),
+            }
+        };
+        let p = self.eval(values, DT_DER).ok()?;
+        let m = self.eval(values, -DT_DER).ok()?;
+        Some((pick(&p)? - pick(&m)?) / (2.0 * DT_DER))
+    }
+
+    fn write_state(&self, out: &mut Vec<u8>) {
+        match &self.state {
+            State::OneDof(st) => {
+                state_bytes::put_u64(out, 2);
+                put_solver(out, st);
+            }
+            State::Compressible(st) => {
+                state_bytes::put_u64(out, 6);
+                put_solver(out, st);
+            }
+        }
+        self.held.write(out);
+        self.watch.write(out);
+    }
+
+    fn read_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = state_bytes::Reader::new(bytes);
+        let n = r.u64()?;
+        let state = match (n, &self.state) {
+            (2, State::OneDof(_)) => State::OneDof(get_solver::<2>(&mut r)?),
+            (6, State::Compressible(_)) => State::Compressible(get_solver::<6>(&mut r)?),
+            _ => {
+                return Err(ModelError::error(format!(
+                    "serialized FMU state holds {n} state variables, which does not match the restored parameters"
+                )))
+            }
+        };
+        let held = HeldInputs::read(&mut r)?;
+        let watch = Watch::read(&mut r)?;
+        r.finish()?;
+        self.state = state;
+        self.held = held;
+        self.watch = watch;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,226 @@
+use super::*;
+use crate::model::{InputSignal, Values};
+use crate::models::strut::tests::{experiment, Capture};
+use crate::physics::excitation::BaseMotion;
+
+fn values() -> Values {
+    Values::from_start(&gen::INFO)
+}
+
+fn run(v: &mut Values, t_end: f64, h: f64, mut each: impl FnMut(f64, &Values)) -> Isolator {
+    let mut m = Isolator::initialize(v, &experiment(), &mut Capture::default()).unwrap();
+    m.outputs(v);
+    let ders = vec![0.0; v.reals.len()];
+    let n = (t_end / h).round() as usize;
+    for k in 0..n {
+        let t = k as f64 * h;
+        let inputs = InputSignal {
+            t_c: t,
+            reals: &v.reals.clone(),
+            ders: &ders,
+        };
+        m.do_step(t, h, &v.clone(), &inputs, &mut Capture::default())
+            .unwrap();
+        m.outputs(v);
+        each(t + h, v);
+    }
+    m
+}
+
+#[test]
+fn default_experiment_runs_ten_seconds_and_matches_the_physics() {
+    let mut v = values();
+    let mut peak: f64 = 0.0;
+    run(&mut v, 10.0, 0.01, |_, v| {
+        peak = peak.max(v.reals[gen::real::Z_P].abs())
+    });
+    use gen::real as r;
+    let z = v.reals[r::Z_P];
+    // The physics integrated directly with the same settings (h_max = 10 ms).
+    let iso = IsolatorPhysics::new(
+        500.0,
+        &crate::physics::strut::StrutParams::default(),
+        Spring::Hydropneumatic,
+    )
+    .unwrap()
+    .0;
+    let exc = Excitation::Harmonic {
+        z: 0.05,
+        f: 1.0,
+        t_0: 0.0,
+    };
+    let sys = Isolator1Dof::new(&iso, &exc);
+    let s = Settings {
+        rtol: 1e-6,
+        h_max: 0.01,
+        ..Settings::default()
+    };
+    let mut st = SolverState::new(0.0, [0.0; 2]);
+    for k in 1..=1000 {
+        st.integrate_to(&sys, &s, k as f64 * 0.01).unwrap();
+    }
+    assert!((z - st.y[0]).abs() < 1e-12, "{z} vs {}", st.y[0]);
+    // Near resonance: the mass moves more than the base.
+    assert!(peak > 0.07, "peak {peak}");
+    assert!((v.reals[r::Z_BASE] - exc.at(10.0).z).abs() < 1e-15);
+    assert!((v.reals[r::STRUT_S] - (v.reals[r::Z_BASE] - z)).abs() < 1e-15);
+    // M a_p is the dynamic strut force.
+    assert!((500.0 * v.reals[r::A_P] - (v.reals[r::STRUT_F] - 4905.0)).abs() < 1e-6);
+}
+
+#[test]
+fn strut_fmu_driven_by_the_isolators_relative_motion_reproduces_its_force() {
+    use crate::models::strut::{gen as sg, Strut};
+    for m_fp in [0.0, 1.0] {
+        let mut v = values();
+        v.reals[gen::real::STRUT_M_FP] = m_fp;
+        let mut sv = Values::from_start(&sg::INFO);
+        sv.reals[sg::real::STRUT_M_FP] = m_fp;
+        let strut = Strut::initialize(&sv, &experiment(), &mut Capture::default()).unwrap();
+        let mut worst: f64 = 0.0;
+        run(&mut v, 3.0, 0.01, |_, v| {
+            use gen::real as r;
+            let (s, vel) = (
+                v.reals[r::Z_BASE] - v.reals[r::Z_P],
+                v.reals[r::V_BASE] - v.reals[r::V_P],
+            );
+            let a = v.reals[r::A_BASE] - v.reals[r::A_P];
+            sv.reals[sg::real::S] = s;
+            sv.reals[sg::real::V] = vel;
+            sv.reals[sg::real::A] = a;
+            strut.outputs(&mut sv);
+            // The strut FMU's cylinder is inertial; the isolator's rides on the base: the
+            // floating piston's inertia differs by α M_fp a_o (N7).
+            let expected = v.reals[r::STRUT_F] + m_fp * v.reals[r::A_BASE];
+            worst = worst.max((sv.reals[sg::real::STRUT_F] - expected).abs());
+        });
+        assert!(worst < 1e-8, "M_fp = {m_fp}: {worst:e} N");
+    }
+}
+
+#[test]
+fn compressible_linear_and_rk4_variants_run() {
+    use gen::enums;
+    for (fluid, spring, method) in [
+        (
+            enums::fluid::COMPRESSIBLE,
+            enums::spring::HYDROPNEUMATIC,
+            enums::solver_method::ADAPTIVE,
+        ),
+        (
+            enums::fluid::INCOMPRESSIBLE,
+            enums::spring::LINEAR,
+            enums::solver_method::ADAPTIVE,
+        ),
+        (
+            enums::fluid::INCOMPRESSIBLE,
+            enums::spring::HYDROPNEUMATIC,
+            enums::solver_method::RK4,
+        ),
+    ] {
+        let mut v = values();
+        v.integers[gen::integer::STRUT_FLUID] = fluid;
+        v.integers[gen::integer::SPRING] = spring;
+        v.integers[gen::integer::SOLVER_METHOD] = method;
+        let mut peak: f64 = 0.0;
+        run(&mut v, 3.0, 0.01, |_, v| {
+            peak = peak.max(v.reals[gen::real::Z_P].abs())
+        });
+        assert!(
+            peak > 0.05 && peak < 0.2,
+            "{fluid} {spring} {method}: {peak}"
+        );
+    }
+}
+
+#[test]
+fn input_excitation_follows_the_inputs_and_derivatives() {
+    use gen::real as r;
+    let mut v = values();
+    v.integers[gen::integer::EXCITATION_KIND] = gen::enums::excitation_kind::INPUT;
+    let mut m = Isolator::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    let exc = Excitation::RoundedStep {
+        z: 0.05,
+        nu: 15.0,
+        omega_o: 7.9159,
+        t_0: 0.0,
+    };
+    let mut ders = vec![0.0; v.reals.len()];
+    for k in 0..100 {
+        let t = k as f64 * 0.01;
+        let b = exc.at(t);
+        v.reals[r::Z_O] = b.z;
+        v.reals[r::V_O] = b.v;
+        v.reals[r::A_O] = b.a;
+        ders[r::Z_O] = b.v;
+        ders[r::V_O] = b.a;
+        let inputs = InputSignal {
+            t_c: t,
+            reals: &v.reals.clone(),
+            ders: &ders,
+        };
+        m.do_step(t, 0.01, &v.clone(), &inputs, &mut Capture::default())
+            .unwrap();
+        m.outputs(&mut v);
+        // After the step the base is the input extrapolated to the step's end.
+        assert!((v.reals[r::Z_BASE] - (b.z + 0.01 * b.v)).abs() < 1e-15);
+    }
+    // The mass has followed the 5 cm step up.
+    assert!(v.reals[r::Z_P] > 0.03, "{}", v.reals[r::Z_P]);
+    let var = gen::INFO.lookup(gen::vr::Z_P).unwrap();
+    let d = m.output_derivative(var, &v).unwrap();
+    assert!(
+        (d - v.reals[r::V_P]).abs() < 1e-6 * (1.0 + d.abs()),
+        "{d} vs {}",
+        v.reals[r::V_P]
+    );
+}
+
+#[test]
+fn state_round_trip_continues_identically() {
+    let mut v = values();
+    v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::COMPRESSIBLE;
+    let mut a = Isolator::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    let ders = vec![0.0; v.reals.len()];
+    let mut va = v.clone();
+    let stepper = |m: &mut Isolator, vals: &mut Values, t: f64| {
+        let inputs = InputSignal {
+            t_c: t,
+            reals: &vals.reals.clone(),
+            ders: &ders,
+        };
+        m.do_step(t, 0.01, &vals.clone(), &inputs, &mut Capture::default())
+            .unwrap();
+        m.outputs(vals);
+    };
+    for k in 0..50 {
+        stepper(&mut a, &mut va, k as f64 * 0.01);
+    }
+    let mut blob = Vec::new();
+    a.write_state(&mut blob);
+    let mut b = Isolator::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    b.read_state(&blob).unwrap();
+    let mut vb = va.clone();
+    for k in 50..100 {
+        stepper(&mut a, &mut va, k as f64 * 0.01);
+        stepper(&mut b, &mut vb, k as f64 * 0.01);
+    }
+    assert_eq!(va, vb);
+    // A blob of the 1-DOF variant does not restore into the compressible one.
+    let one = Isolator::initialize(&values(), &experiment(), &mut Capture::default()).unwrap();
+    let mut blob1 = Vec::new();
+    one.write_state(&mut blob1);
+    assert!(b.read_state(&blob1).is_err());
+}
+
+#[test]
+fn invalid_excitation_parameters_are_named() {
+    let mut v = values();
+    v.reals[gen::real::EXCITATION_F] = 0.0;
+    let e = Isolator::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.message.contains("excitation.f = 0"), "{}", e.message);
+    let mut v = values();
+    v.reals[gen::real::M] = 0.0;
+    let e = Isolator::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.message.contains("parameter M = 0"), "{}", e.message);
+}

@@ -1,0 +1,517 @@
+//! HydropneumaticStrut FMU: the strut of `crate::physics::strut` as a force element between
+//! two bodies of the host's model, driven by its compression `s`, rate `v` and acceleration `a`.
+//!
+//! Incompressible fluid: the outputs are algebraic in the inputs (no internal state).
+//! Compressible fluid: the floating piston and both chamber pressures are integrated over each
+//! communication step with the inputs extrapolated linearly (`fmi2SetRealInputDerivatives`).
+//! The cylinder is taken as an inertial frame (the strut does not know its mounts' motion).
+
+use crate::model::{
+    state_bytes, Experiment, InputSignal, Log, LogCategory, Model, ModelError, ModelInfo, Values,
+    VarInfo,
+};
+use crate::physics::strut::{DomainError, Fluid, Strut as StrutPhysics, StrutOutputs, StrutParams};
+use crate::physics::strut_ode::{CompressibleStrutOde, LinearStrutMotion};
+use crate::solver::{Method, Settings, SolveError, SolverState};
+
+#[allow(clippy::all)]
+pub mod gen {
+    include!(concat!(env!("OUT_DIR"), "/HydropneumaticStrut.rs"));
+}
+
+/// Strut parameters from a generated interface module that has the `strut.*` variables.
+macro_rules! strut_params {
+    ($gen:ident, $values:expr) => {{
+        use $gen::{integer as i, real as r};
+        let v: &$crate::model::Values = $values;
+        let fluid = match v.integers[i::STRUT_FLUID] {
+            x if x == $gen::enums::fluid::INCOMPRESSIBLE => Ok($crate::physics::strut::Fluid::Incompressible),
+            x if x == $gen::enums::fluid::COMPRESSIBLE => Ok($crate::physics::strut::Fluid::Compressible),
+            x => Err($crate::model::ModelError::error(format!(
+                "parameter strut.fluid = {x} is invalid: valid items 1 (incompressible), 2 (compressible)"
+            ))),
+        };
+        fluid.map(|fluid| $crate::physics::strut::StrutParams {
+            a_p: v.reals[r::STRUT_A_P],
+            alpha: v.reals[r::STRUT_ALPHA],
+            m_fp: v.reals[r::STRUT_M_FP],
+            rho: v.reals[r::STRUT_RHO],
+            n_orifices: v.integers[i::STRUT_N_ORIFICES],
+            c_d: v.reals[r::STRUT_C_D],
+            a_o: v.reals[r::STRUT_A_O],
+            f_f: v.reals[r::STRUT_F_F],
+            f_cf: v.reals[r::STRUT_F_CF],
+            dv_p: v.reals[r::STRUT_DV_P],
+            p_g1: v.reals[r::STRUT_P_G1],
+            v_g1: v.reals[r::STRUT_V_G1],
+            gamma: v.reals[r::STRUT_GAMMA],
+            p_at: v.reals[r::STRUT_P_AT],
+            k_s: v.reals[r::STRUT_K_S],
+            d_1: v.reals[r::STRUT_D_1],
+            d_2: v.reals[r::STRUT_D_2],
+            fluid,
+            beta: v.reals[r::STRUT_BETA],
+            v_1: v.reals[r::STRUT_V_1],
+            v_2: v.reals[r::STRUT_V_2],
+            dp_laminar: v.reals[r::STRUT_DP_LAMINAR],
+        })
+    }};
+}
+pub(crate) use strut_params;
+
+/// Solver settings (`solver.*` and the experiment's tolerance); `stiff`: the state is the
+/// compressible strut's, for which "adaptive" means the Rosenbrock method.
+macro_rules! solver_settings {
+    ($gen:ident, $values:expr, $experiment:expr, $stiff:expr) => {{
+        use $gen::{integer as i, real as r};
+        let v: &$crate::model::Values = $values;
+        let e: &$crate::model::Experiment = $experiment;
+        $crate::models::strut::settings_from(
+            v.integers[i::SOLVER_METHOD],
+            $gen::enums::solver_method::ADAPTIVE,
+            $gen::enums::solver_method::RK4,
+            v.reals[r::SOLVER_H_RK4],
+            v.reals[r::SOLVER_H_MAX],
+            e.tolerance,
+            $stiff,
+        )
+    }};
+}
+pub(crate) use solver_settings;
+
+/// Write the `strut.*` outputs from a generated interface module.
+macro_rules! write_strut_outputs {
+    ($gen:ident, $values:expr, $o:expr, $s:expr, $v:expr) => {{
+        use $gen::{boolean as b, real as r};
+        let vals: &mut $crate::model::Values = $values;
+        let o: &$crate::physics::strut::StrutOutputs = $o;
+        vals.reals[r::STRUT_P_GAS] = o.p_gas;
+        vals.reals[r::STRUT_P_1] = o.p_1;
+        vals.reals[r::STRUT_P_2] = o.p_2;
+        vals.reals[r::STRUT_Q_ORIFICE] = o.q_orifice;
+        vals.reals[r::STRUT_V_GAS] = o.v_gas;
+        vals.reals[r::STRUT_Z_FP] = o.z_fp;
+        vals.reals[r::STRUT_F] = o.f;
+        vals.reals[r::STRUT_F_SPRING] = o.f_spring;
+        vals.reals[r::STRUT_F_DAMPING] = o.f_damping;
+        vals.reals[r::STRUT_F_FRICTION] = o.f_friction;
+        vals.reals[r::STRUT_F_BUMPSTOP] = o.f_bumpstop;
+        vals.reals[r::STRUT_S] = $s;
+        vals.reals[r::STRUT_V] = $v;
+        vals.booleans[b::STRUT_CAVITATION] = o.cavitation;
+    }};
+}
+pub(crate) use write_strut_outputs;
+
+/// Value of a `strut.*` real output by slot of a generated interface, from `o`.
+macro_rules! strut_output_by_slot {
+    ($gen:ident, $slot:expr, $o:expr, $s:expr, $v:expr) => {{
+        use $gen::real as r;
+        let o: &$crate::physics::strut::StrutOutputs = $o;
+        match $slot {
+            r::STRUT_P_GAS => Some(o.p_gas),
+            r::STRUT_P_1 => Some(o.p_1),
+            r::STRUT_P_2 => Some(o.p_2),
+            r::STRUT_Q_ORIFICE => Some(o.q_orifice),
+            r::STRUT_V_GAS => Some(o.v_gas),
+            r::STRUT_Z_FP => Some(o.z_fp),
+            r::STRUT_F => Some(o.f),
+            r::STRUT_F_SPRING => Some(o.f_spring),
+            r::STRUT_F_DAMPING => Some(o.f_damping),
+            r::STRUT_F_FRICTION => Some(o.f_friction),
+            r::STRUT_F_BUMPSTOP => Some(o.f_bumpstop),
+            r::STRUT_S => Some($s),
+            r::STRUT_V => Some($v),
+            _ => None,
+        }
+    }};
+}
+pub(crate) use strut_output_by_slot;
+
+/// Integrator settings from the FMU's solver parameters.
+pub(crate) fn settings_from(
+    method: i32,
+    adaptive: i32,
+    rk4: i32,
+    h_rk4: f64,
+    h_max: f64,
+    tolerance: f64,
+    stiff: bool,
+) -> Result<Settings, ModelError> {
+    let method = match method {
+        m if m == adaptive => {
+            if stiff {
+                Method::Rosenbrock
+            } else {
+                Method::DormandPrince
+            }
+        }
+        m if m == rk4 => Method::Rk4,
+        m => {
+            return Err(ModelError::error(format!(
+                "parameter solver.method = {m} is invalid: valid items {adaptive} (adaptive), {rk4} (rk4)"
+            )))
+        }
+    };
+    if !(h_rk4 > 0.0 && h_rk4.is_finite()) {
+        return Err(ModelError::error(format!(
+            "parameter solver.h_rk4 = {h_rk4} is invalid: valid range > 0 s"
+        )));
+    }
+    if h_max.is_nan() || h_max <= 0.0 {
+        return Err(ModelError::error(format!(
+            "parameter solver.h_max = {h_max} is invalid: valid range > 0 s"
+        )));
+    }
+    if !(tolerance > 0.0 && tolerance < 1.0) {
+        return Err(ModelError::error(format!(
+            "relative tolerance {tolerance} is invalid: valid range (0, 1)"
+        )));
+    }
+    Ok(Settings {
+        method,
+        rtol: tolerance,
+        h_max,
+        h_rk4,
+        ..Settings::default()
+    })
+}
+
+/// Cavitation (N21) and bump-stop bookkeeping shared by the FMUs: a warning once per run, events
+/// when a condition starts or ends.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Watch {
+    pub cavitation_warned: bool,
+    pub cavitating: bool,
+    /// −1 on the rebound stop, 0 free, +1 on the compression stop.
+    pub on_stop: i8,
+}
+
+impl Watch {
+    pub fn update(&mut self, t: f64, o: &StrutOutputs, log: &mut dyn Log) {
+        if o.cavitation && !self.cavitation_warned {
+            self.cavitation_warned = true;
+            log.warning(&format!(
+                "at t = {t} s a hydraulic chamber's absolute pressure is below zero (p_1 = {:.6e} Pa, p_2 = {:.6e} Pa): \
+                 the oil would cavitate, which the thesis model does not represent; results are outside its physical \
+                 validity while strut.cavitation is true (MODEL-NOTES N21). Warned once per run.",
+                o.p_1, o.p_2
+            ));
+        } else if o.cavitation != self.cavitating {
+            let what = if o.cavitation {
+                "starts again"
+            } else {
+                "has ended"
+            };
+            log.log(
+                LogCategory::Events,
+                &format!("at t = {t} s cavitation {what} (p_1 = {:.6e} Pa)", o.p_1),
+            );
+        }
+        self.cavitating = o.cavitation;
+        let stop = (o.f_bumpstop > 0.0) as i8 - (o.f_bumpstop < 0.0) as i8;
+        if stop != self.on_stop {
+            let what = match stop {
+                1 => "the compression bump stop engaged",
+                -1 => "the rebound bump stop engaged",
+                _ => "the strut left its bump stop",
+            };
+            log.log(
+                LogCategory::Events,
+                &format!("at t = {t} s {what} (F_bumpstop = {:.6e} N)", o.f_bumpstop),
+            );
+            self.on_stop = stop;
+        }
+    }
+
+    pub fn write(&self, out: &mut Vec<u8>) {
+        state_bytes::put_bool(out, self.cavitation_warned);
+        state_bytes::put_bool(out, self.cavitating);
+        state_bytes::put_f64(out, self.on_stop as f64);
+    }
+
+    pub fn read(r: &mut state_bytes::Reader<'_>) -> Result<Self, ModelError> {
+        let cavitation_warned = r.bool()?;
+        let cavitating = r.bool()?;
+        let s = r.f64()?;
+        if ![-1.0, 0.0, 1.0].contains(&s) {
+            return Err(ModelError::error(
+                "serialized FMU state is corrupted (bump-stop flag)",
+            ));
+        }
+        Ok(Watch {
+            cavitation_warned,
+            cavitating,
+            on_stop: s as i8,
+        })
+    }
+}
+
+/// Write a solver state image (length-checked on read).
+pub(crate) fn put_solver<const N: usize>(out: &mut Vec<u8>, st: &SolverState<N>) {
+    for x in st.to_f64s() {
+        state_bytes::put_f64(out, x);
+    }
+}
+
+pub(crate) fn get_solver<const N: usize>(
+    r: &mut state_bytes::Reader<'_>,
+) -> Result<SolverState<N>, ModelError> {
+    let mut v = [0.0; 32];
+    let n = crate::solver::STATE_HEADER_LEN + N;
+    for x in v.iter_mut().take(n) {
+        *x = r.f64()?;
+    }
+    SolverState::from_f64s(&v[..n])
+        .ok_or_else(|| ModelError::error("serialized FMU state is corrupted (integrator state)"))
+}
+
+/// Message of a failed integration, naming the physical condition.
+pub(crate) fn solve_error(e: SolveError<DomainError>) -> ModelError {
+    match e {
+        SolveError::InvalidRequest(m) => ModelError::error(m),
+        other => ModelError::discard(other.to_string()),
+    }
+}
+
+/// Inputs as the host set them at the last communication point and as extrapolated to its end:
+/// the outputs after a step are those at the step's end; once the host sets new inputs the
+/// outputs follow them (direct feedthrough).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct HeldInputs<const K: usize> {
+    pub raw: [f64; K],
+    pub end: [f64; K],
+    /// Input derivatives during the last step.
+    pub der: [f64; K],
+}
+
+impl<const K: usize> HeldInputs<K> {
+    pub fn current(&self, now: [f64; K]) -> [f64; K] {
+        if now == self.raw {
+            self.end
+        } else {
+            now
+        }
+    }
+    pub fn write(&self, out: &mut Vec<u8>) {
+        for x in self.raw.iter().chain(&self.end).chain(&self.der) {
+            state_bytes::put_f64(out, *x);
+        }
+    }
+    pub fn read(r: &mut state_bytes::Reader<'_>) -> Result<Self, ModelError> {
+        let mut h = HeldInputs {
+            raw: [0.0; K],
+            end: [0.0; K],
+            der: [0.0; K],
+        };
+        for x in h
+            .raw
+            .iter_mut()
+            .chain(h.end.iter_mut())
+            .chain(h.der.iter_mut())
+        {
+            *x = r.f64()?;
+            if !x.is_finite() {
+                return Err(ModelError::error(
+                    "serialized FMU state is corrupted (non-finite input)",
+                ));
+            }
+        }
+        Ok(h)
+    }
+}
+
+/// The HydropneumaticStrut model.
+#[derive(Debug, Clone)]
+pub struct Strut {
+    strut: StrutPhysics,
+    settings: Settings,
+    /// Compressible fluid: (z_fp, v_fp, p_1, p_2) and the integrator's memory.
+    fluid_state: SolverState<4>,
+    /// Inputs (s, v, a).
+    held: HeldInputs<3>,
+    watch: Watch,
+}
+
+/// Time step of the central differences of `output_derivative`, s.
+const DT_DER: f64 = 1e-7;
+
+impl Strut {
+    fn inputs_now(&self, values: &Values) -> [f64; 3] {
+        let r = &values.reals;
+        self.held
+            .current([r[gen::real::S], r[gen::real::V], r[gen::real::A]])
+    }
+
+    /// Strut outputs at inputs `u` = (s, v, a) and internal state `x`.
+    fn eval(&self, u: [f64; 3], x: &[f64; 4]) -> Result<StrutOutputs, DomainError> {
+        match self.strut.params.fluid {
+            Fluid::Incompressible => self.strut.incompressible(u[0], u[1], u[2], 0.0),
+            Fluid::Compressible => self.strut.compressible(u[0], u[1], x),
+        }
+    }
+
+    /// Outputs `dt` seconds from now, moving the inputs along (v, a, ȧ) and the state along its
+    /// derivative (for `output_derivative`).
+    fn eval_shifted(&self, u: [f64; 3], dt: f64) -> Option<StrutOutputs> {
+        let a_dot = self.held.der[2];
+        let u2 = [u[0] + u[1] * dt, u[1] + u[2] * dt, u[2] + a_dot * dt];
+        let mut x = self.fluid_state.y;
+        if self.strut.params.fluid == Fluid::Compressible {
+            let mut dx = [0.0; 4];
+            self.strut
+                .compressible_rates(u[0], u[1], 0.0, &x, &mut dx)
+                .ok()?;
+            for i in 0..4 {
+                x[i] += dx[i] * dt;
+            }
+        }
+        self.eval(u2, &x).ok()
+    }
+
+    fn write_outputs(values: &mut Values, o: &StrutOutputs, u: [f64; 3], f_static: f64) {
+        write_strut_outputs!(gen, values, o, u[0], u[1]);
+        values.reals[gen::real::F_DYN] = o.f - f_static;
+    }
+}
+
+impl Model for Strut {
+    fn info() -> &'static ModelInfo {
+        &gen::INFO
+    }
+
+    fn initialize(
+        values: &Values,
+        experiment: &Experiment,
+        log: &mut dyn Log,
+    ) -> Result<Self, ModelError> {
+        let params: StrutParams = strut_params!(gen, values)?;
+        let f_static = values.reals[gen::real::F_STATIC];
+        let (strut, warnings) = StrutPhysics::new(&params, f_static)
+            .map_err(|e| ModelError::error(e.message("strut.")))?;
+        for w in &warnings {
+            log.warning(w);
+        }
+        let settings =
+            solver_settings!(gen, values, experiment, params.fluid == Fluid::Compressible)?;
+        let r = &values.reals;
+        let u = [r[gen::real::S], r[gen::real::V], r[gen::real::A]];
+        let mut m = Strut {
+            strut,
+            settings,
+            fluid_state: SolverState::new(experiment.start_time, strut.compressible_static_state()),
+            held: HeldInputs {
+                raw: u,
+                end: u,
+                der: [0.0; 3],
+            },
+            watch: Watch::default(),
+        };
+        // The initial inputs must lie in the gas spring's domain.
+        let o = m.eval(u, &m.fluid_state.y).map_err(|e| {
+            ModelError::error(format!("at the initial inputs (s = {} m): {e}", u[0]))
+        })?;
+        m.watch.update(experiment.start_time, &o, log);
+        Ok(m)
+    }
+
+    fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+        _values: &Values,
+        inputs: &InputSignal<'_>,
+        log: &mut dyn Log,
+    ) -> Result<(), ModelError> {
+        use gen::real as r;
+        let t_end = t + h;
+        let raw = [inputs.reals[r::S], inputs.reals[r::V], inputs.reals[r::A]];
+        let der = [inputs.der(r::S), inputs.der(r::V), inputs.der(r::A)];
+        let end = [
+            inputs.real(r::S, t_end),
+            inputs.real(r::V, t_end),
+            inputs.real(r::A, t_end),
+        ];
+        if !end.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::error(format!(
+                "the inputs extrapolated to t = {t_end} s are not finite"
+            )));
+        }
+        let mut fluid_state = self.fluid_state;
+        if self.strut.params.fluid == Fluid::Compressible {
+            let motion = LinearStrutMotion {
+                t_c: inputs.t_c,
+                s: raw[0],
+                ds: der[0],
+                v: raw[1],
+                dv: der[1],
+                a_cyl: 0.0,
+                da_cyl: 0.0,
+            };
+            let ode = CompressibleStrutOde {
+                strut: &self.strut,
+                motion: &motion,
+            };
+            fluid_state.t = t;
+            fluid_state
+                .integrate_to(&ode, &self.settings, t_end)
+                .map_err(solve_error)?;
+        }
+        let o = self.eval(end, &fluid_state.y).map_err(|e| {
+            ModelError::discard(format!(
+                "at t = {t_end} s (s = {} m, v = {} m/s): {e}",
+                end[0], end[1]
+            ))
+        })?;
+        self.fluid_state = fluid_state;
+        self.held = HeldInputs { raw, end, der };
+        self.watch.update(t_end, &o, log);
+        Ok(())
+    }
+
+    fn outputs(&self, values: &mut Values) {
+        let u = self.inputs_now(values);
+        // Inputs outside the domain after a set: keep the last valid outputs (the next step
+        // reports the condition).
+        if let Ok(o) = self.eval(u, &self.fluid_state.y) {
+            Self::write_outputs(values, &o, u, self.strut.f_static());
+        }
+    }
+
+    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+        let u = self.inputs_now(values);
+        let (p, m) = (
+            self.eval_shifted(u, DT_DER)?,
+            self.eval_shifted(u, -DT_DER)?,
+        );
+        let pick = |o: &StrutOutputs, dt: f64| -> Option<f64> {
+            let (s, v) = (u[0] + u[1] * dt, u[1] + u[2] * dt);
+            if var.slot == gen::real::F_DYN {
+                return Some(o.f - self.strut.f_static());
+            }
+            strut_output_by_slot!(gen, var.slot, o, s, v)
+        };
+        Some((pick(&p, DT_DER)? - pick(&m, -DT_DER)?) / (2.0 * DT_DER))
+    }
+
+    fn write_state(&self, out: &mut Vec<u8>) {
+        put_solver(out, &self.fluid_state);
+        self.held.write(out);
+        self.watch.write(out);
+    }
+
+    fn read_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = state_bytes::Reader::new(bytes);
+        let fluid_state = get_solver::<4>(&mut r)?;
+        let held = HeldInputs::read(&mut r)?;
+        let watch = Watch::read(&mut r)?;
+        r.finish()?;
+        self.fluid_state = fluid_state;
+        self.held = held;
+        self.watch = watch;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests;

@@ -1,0 +1,261 @@
+use super::*;
+use crate::model::{Experiment, InputSignal, LogCategory, Severity, Values};
+
+/// A logger that keeps what it gets.
+#[derive(Default)]
+pub(crate) struct Capture(pub Vec<(LogCategory, String)>);
+impl Log for Capture {
+    fn log(&mut self, category: LogCategory, message: &str) {
+        self.0.push((category, message.to_string()));
+    }
+}
+
+pub(crate) fn experiment() -> Experiment {
+    Experiment {
+        start_time: 0.0,
+        tolerance: 1e-6,
+        stop_time: Some(10.0),
+    }
+}
+
+fn values() -> Values {
+    Values::from_start(&gen::INFO)
+}
+
+/// One step with inputs (s, v, a) and derivatives (ds, dv, da) set at `t`.
+fn step(
+    m: &mut Strut,
+    v: &mut Values,
+    t: f64,
+    h: f64,
+    u: [f64; 3],
+    du: [f64; 3],
+    log: &mut dyn Log,
+) -> Result<(), ModelError> {
+    use gen::real as r;
+    v.reals[r::S] = u[0];
+    v.reals[r::V] = u[1];
+    v.reals[r::A] = u[2];
+    let mut ders = vec![0.0; v.reals.len()];
+    ders[r::S] = du[0];
+    ders[r::V] = du[1];
+    ders[r::A] = du[2];
+    let inputs = InputSignal {
+        t_c: t,
+        reals: &v.reals,
+        ders: &ders,
+    };
+    m.do_step(t, h, &v.clone(), &inputs, log)?;
+    m.outputs(v);
+    Ok(())
+}
+
+#[test]
+fn static_outputs_at_rest() {
+    let v0 = values();
+    let m = Strut::initialize(&v0, &experiment(), &mut Capture::default()).unwrap();
+    let mut v = v0.clone();
+    m.outputs(&mut v);
+    use gen::real as r;
+    assert_eq!(v.reals[r::STRUT_F], 4905.0);
+    assert_eq!(v.reals[r::F_DYN], 0.0);
+    assert_eq!(v.reals[r::STRUT_P_GAS], 918_800.0);
+    assert!((v.reals[r::STRUT_V_GAS] - 1.478012e-3).abs() < 1e-9);
+    assert!(!v.booleans[gen::boolean::STRUT_CAVITATION]);
+}
+
+#[test]
+fn invalid_parameters_fail_initialization_naming_them() {
+    let mut v = values();
+    v.reals[gen::real::STRUT_GAMMA] = 0.5;
+    let e = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert_eq!(e.severity, Severity::Error);
+    assert!(
+        e.message.contains("strut.gamma = 0.5") && e.message.contains(">= 1"),
+        "{}",
+        e.message
+    );
+    let mut v = values();
+    v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::COMPRESSIBLE;
+    v.reals[gen::real::STRUT_M_FP] = 0.0;
+    let e = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.message.contains("strut.M_fp = 0"), "{}", e.message);
+    let mut v = values();
+    v.reals[gen::real::SOLVER_H_MAX] = 0.0;
+    let e = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.message.contains("solver.h_max = 0"), "{}", e.message);
+}
+
+#[test]
+fn precharge_warning_at_initialization() {
+    let mut v = values();
+    v.reals[gen::real::STRUT_P_G1] = 1.8e6;
+    let mut log = Capture::default();
+    Strut::initialize(&v, &experiment(), &mut log).unwrap();
+    assert_eq!(log.0.len(), 1);
+    assert_eq!(log.0[0].0, LogCategory::Warning);
+    assert!(log.0[0].1.contains("precharge"), "{}", log.0[0].1);
+}
+
+#[test]
+fn compressing_past_the_gas_column_discards_and_keeps_outputs() {
+    let mut v = values();
+    let mut m = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    step(
+        &mut m,
+        &mut v,
+        0.0,
+        0.01,
+        [0.05, 0.0, 0.0],
+        [0.0; 3],
+        &mut Capture::default(),
+    )
+    .unwrap();
+    let f = v.reals[gen::real::STRUT_F];
+    let saved = m.clone();
+    // V3φ/A_p = 0.2463 m of gas column.
+    let e = step(
+        &mut m,
+        &mut v,
+        0.01,
+        0.01,
+        [0.3, 0.0, 0.0],
+        [0.0; 3],
+        &mut Capture::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.severity, Severity::Discard);
+    assert!(e.message.contains("gas volume"), "{}", e.message);
+    assert_eq!(m.held, saved.held);
+    assert!(f > 4905.0);
+}
+
+#[test]
+fn cavitation_is_flagged_and_warned_once() {
+    let mut v = values();
+    let mut log = Capture::default();
+    let mut m = Strut::initialize(&v, &experiment(), &mut log).unwrap();
+    for k in 0..5 {
+        step(
+            &mut m,
+            &mut v,
+            k as f64 * 0.01,
+            0.01,
+            [0.0, -3.5, 0.0],
+            [0.0; 3],
+            &mut log,
+        )
+        .unwrap();
+        assert!(v.booleans[gen::boolean::STRUT_CAVITATION]);
+        assert!(v.reals[gen::real::STRUT_P_1] < 0.0);
+    }
+    let warnings = log
+        .0
+        .iter()
+        .filter(|(c, _)| *c == LogCategory::Warning)
+        .count();
+    assert_eq!(warnings, 1, "{:?}", log.0);
+    step(
+        &mut m,
+        &mut v,
+        0.05,
+        0.01,
+        [0.0, 0.1, 0.0],
+        [0.0; 3],
+        &mut log,
+    )
+    .unwrap();
+    assert!(!v.booleans[gen::boolean::STRUT_CAVITATION]);
+    assert!(log
+        .0
+        .iter()
+        .any(|(c, m)| *c == LogCategory::Events && m.contains("cavitation has ended")));
+}
+
+#[test]
+fn outputs_follow_extrapolated_inputs_then_new_inputs() {
+    let mut v = values();
+    let mut m = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    // s = 0.01 + 0.2 (t − 0) over the step: at its end s = 0.012.
+    step(
+        &mut m,
+        &mut v,
+        0.0,
+        0.01,
+        [0.01, 0.2, 0.0],
+        [0.2, 0.0, 0.0],
+        &mut Capture::default(),
+    )
+    .unwrap();
+    assert!((v.reals[gen::real::STRUT_S] - 0.012).abs() < 1e-15);
+    // The host then sets s = 0.02: the outputs follow (direct feedthrough).
+    v.reals[gen::real::S] = 0.02;
+    m.outputs(&mut v);
+    assert_eq!(v.reals[gen::real::STRUT_S], 0.02);
+    // Output derivative of F: ∂F/∂s·v + ∂F/∂v·a, here with a = 0 the gas rate·v.
+    let var = gen::INFO.lookup(gen::vr::STRUT_F_SPRING).unwrap();
+    let d = m.output_derivative(var, &v).unwrap();
+    let st = m.strut;
+    let k = |s: f64| st.incompressible(s, 0.2, 0.0, 0.0).unwrap().f_spring;
+    let fd = (k(0.02 + 1e-6) - k(0.02 - 1e-6)) / 2e-6 * 0.2;
+    assert!((d / fd - 1.0).abs() < 1e-5, "{d} vs {fd}");
+}
+
+#[test]
+fn compressible_state_round_trips() {
+    let mut v = values();
+    v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::COMPRESSIBLE;
+    let mut a = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    let mut va = v.clone();
+    for k in 0..30 {
+        let t = k as f64 * 0.01;
+        let s = 0.03 * (6.0 * t).sin();
+        let sv = 0.18 * (6.0 * t).cos();
+        step(
+            &mut a,
+            &mut va,
+            t,
+            0.01,
+            [s, sv, 0.0],
+            [sv, -1.08 * (6.0 * t).sin(), 0.0],
+            &mut Capture::default(),
+        )
+        .unwrap();
+    }
+    let mut blob = Vec::new();
+    a.write_state(&mut blob);
+    let mut b = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    b.read_state(&blob).unwrap();
+    let mut vb = va.clone();
+    for k in 30..60 {
+        let t = k as f64 * 0.01;
+        let s = 0.03 * (6.0 * t).sin();
+        let sv = 0.18 * (6.0 * t).cos();
+        let du = [sv, -1.08 * (6.0 * t).sin(), 0.0];
+        step(
+            &mut a,
+            &mut va,
+            t,
+            0.01,
+            [s, sv, 0.0],
+            du,
+            &mut Capture::default(),
+        )
+        .unwrap();
+        step(
+            &mut b,
+            &mut vb,
+            t,
+            0.01,
+            [s, sv, 0.0],
+            du,
+            &mut Capture::default(),
+        )
+        .unwrap();
+    }
+    assert_eq!(va, vb, "restored state must continue bit-identically");
+    assert!(b.read_state(&blob[..blob.len() - 3]).is_err());
+    let mut bad = blob.clone();
+    bad.push(0);
+    assert!(b.read_state(&bad).is_err());
+}
