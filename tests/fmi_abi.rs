@@ -255,7 +255,7 @@ fn call(func: Func, f: &Fmu, snap: FmuState, blob: &[u8]) -> Status {
     let mut p: *const c_char = std::ptr::null();
     let mut size = 0usize;
     let cats = [c"logEvents".as_ptr()];
-    let st = unsafe {
+    unsafe {
         match func {
             Func::GetTypesPlatform | Func::GetVersion | Func::Instantiate => unreachable!(),
             Func::SetDebugLogging => (a.SetDebugLogging)(c, 1, 1, cats.as_ptr()),
@@ -314,8 +314,7 @@ fn call(func: Func, f: &Fmu, snap: FmuState, blob: &[u8]) -> Status {
             Func::GetBooleanStatus => (a.GetBooleanStatus)(c, TERMINATED, &mut b),
             Func::GetStringStatus => (a.GetStringStatus)(c, 1, &mut p),
         }
-    };
-    st
+    }
 }
 
 trait LastTime {

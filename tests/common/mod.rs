@@ -204,6 +204,15 @@ impl Fmu {
     }
 
     pub fn try_new(guid: &str, info: &'static ModelInfo, fmu_type: c_int) -> Result<Fmu, Vec<Rec>> {
+        Self::try_new_logging(guid, info, fmu_type, true)
+    }
+
+    /// An instance of `entry` with `loggingOn = false` (errors are still reported).
+    pub fn quiet(entry: &Entry) -> Fmu {
+        Self::try_new_logging(entry.info.guid, entry.info, CO_SIMULATION, false).expect("fmi2Instantiate returned NULL")
+    }
+
+    pub fn try_new_logging(guid: &str, info: &'static ModelInfo, fmu_type: c_int, logging_on: bool) -> Result<Fmu, Vec<Rec>> {
         let host = Box::<Host>::default();
         let cb = Callbacks {
             logger: Some(logger()),
@@ -215,7 +224,7 @@ impl Fmu {
         let name = CString::new("instance 1").unwrap();
         let guid = CString::new(guid).unwrap();
         let res = CString::new("file:///tmp/no%20such%20dir/resources").unwrap();
-        let c = unsafe { (api().Instantiate)(name.as_ptr(), fmu_type, guid.as_ptr(), res.as_ptr(), &cb, 0, 1) };
+        let c = unsafe { (api().Instantiate)(name.as_ptr(), fmu_type, guid.as_ptr(), res.as_ptr(), &cb, 0, logging_on as c_int) };
         if c.is_null() {
             return Err(host.records.lock().unwrap().clone());
         }

@@ -1,0 +1,39 @@
+//! doStep overhead through the C ABI: the built cdylib loaded with libloading, as a host
+//! loads it, each registered model at rest (inputs at their start values, no excitation),
+//! communication step h = 1 ms.
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::*;
+use criterion::{criterion_group, criterion_main, Criterion};
+use hydropneumatic::model::VarType;
+
+/// Put the model at rest: an isolator's built-in excitation is switched to the (zero) inputs.
+fn at_rest(f: &Fmu) {
+    if let Some(kind) = f.info.variables.iter().find(|v| v.name == "excitation.kind" && v.ty == VarType::Enumeration) {
+        let input = 1;
+        assert_eq!(unsafe { (api().SetInteger)(f.c, &kind.vr, 1, &input) }, OK);
+    }
+}
+
+fn do_step_at_rest(c: &mut Criterion) {
+    let h = 1e-3;
+    for e in hydropneumatic::models::MODELS {
+        // As hosts run: debug logging off.
+        let f = Fmu::quiet(e);
+        at_rest(&f);
+        f.init();
+        let mut t = 0.0;
+        c.bench_function(&format!("{}/doStep at rest, h = 1 ms", e.info.identifier), |b| {
+            b.iter(|| {
+                let st = unsafe { (api().DoStep)(f.c, t, h, 0) };
+                assert_eq!(st, OK);
+                t += h;
+            })
+        });
+    }
+}
+
+criterion_group!(benches, do_step_at_rest);
+criterion_main!(benches);
