@@ -1,5 +1,7 @@
 //! One file per FMU: glue between physics and the model contract.
 
+pub mod generated;
+
 use crate::model::ModelInfo;
 
 /// One FMU served by this library: `fmi2Instantiate` picks the entry whose GUID the host passes.
