@@ -363,6 +363,8 @@ fn illegal_call_matrix_from_the_state_table() {
                 f.free_state(snap);
             }
         }
+        let names: Vec<_> = reached.iter().map(|s| s.name()).collect();
+        eprintln!("{}: illegal-call matrix over the states {}", e.info.identifier, names.join(", "));
         for must in [FmiState::Instantiated, FmiState::InitializationMode, FmiState::StepComplete, FmiState::Terminated, FmiState::Error] {
             assert!(reached.contains(&must), "{}: state {} not reached", e.info.identifier, must.name());
         }
