@@ -1,1 +1,3 @@
 //! The thesis physics: pure functions and small structs, SI units, thesis equation numbers.
+
+pub mod vehicle;

@@ -1,0 +1,96 @@
+//! Piecewise-linear hydraulic shock absorber with bleed and blow-off control (Fig. 4.3,
+//! Table 4.2; MODEL-NOTES N15), acting along the shock axis on its compression rate δ̇.
+//!
+//! Below the break velocity the bleed slopes act; above it the blow-off slopes, the
+//! characteristic continuous at ±v_break. Force positive when it pushes the mounts apart, so it
+//! opposes compression (δ̇ > 0) and extension (δ̇ < 0) alike.
+
+use super::ParamError;
+
+/// Table 4.2 damper data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Damper {
+    /// Bleed slope in compression (N s/m).
+    pub c_bleed_compression: f64,
+    /// Bleed slope in extension (N s/m).
+    pub c_bleed_extension: f64,
+    /// Blow-off slope in compression, beyond the break (N s/m).
+    pub c_blowoff_compression: f64,
+    /// Blow-off slope in extension, beyond the break (N s/m).
+    pub c_blowoff_extension: f64,
+    /// Break velocity v_p (m/s).
+    pub v_break: f64,
+}
+
+impl Damper {
+    /// Table 4.2.
+    pub fn thesis() -> Self {
+        Damper {
+            c_bleed_compression: 45_000.0,
+            c_bleed_extension: 45_000.0,
+            c_blowoff_compression: 10_200.0,
+            c_blowoff_extension: 8_300.0,
+            v_break: 0.4064,
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, v) in [
+            ("damper.C_bleed_compression", self.c_bleed_compression),
+            ("damper.C_bleed_extension", self.c_bleed_extension),
+            ("damper.C_blowoff_compression", self.c_blowoff_compression),
+            ("damper.C_blowoff_extension", self.c_blowoff_extension),
+            ("damper.v_break", self.v_break),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(ParamError(format!("{name} = {v} must be >= 0 (N15)")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Damper force (N) at compression rate `v` = δ̇ (m/s) (N15).
+    #[inline]
+    pub fn force(&self, v: f64) -> f64 {
+        if v >= 0.0 {
+            if v <= self.v_break {
+                self.c_bleed_compression * v
+            } else {
+                self.c_bleed_compression * self.v_break + self.c_blowoff_compression * (v - self.v_break)
+            }
+        } else if v >= -self.v_break {
+            self.c_bleed_extension * v
+        } else {
+            -self.c_bleed_extension * self.v_break + self.c_blowoff_extension * (v + self.v_break)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn continuous_at_the_break_velocity() {
+        let d = Damper::thesis();
+        let e = 1e-10;
+        for s in [1.0, -1.0] {
+            let jump = d.force(s * (d.v_break + e)) - d.force(s * (d.v_break - e));
+            assert!(jump.abs() < 1e-4, "jump {jump}");
+        }
+        // 45,000·0.4064 = 18,288 N at the break; 0.6 m/s compression: 18,288 + 10,200·0.1936.
+        assert!((d.force(0.4064) - 18_288.0).abs() < 1e-9);
+        assert!((d.force(0.6) - (18_288.0 + 10_200.0 * 0.1936)).abs() < 1e-9);
+        assert!((d.force(-0.6) + (18_288.0 + 8_300.0 * 0.1936)).abs() < 1e-9);
+        assert!((d.force(-0.1) + 4_500.0).abs() < 1e-9);
+        assert_eq!(d.force(0.0), 0.0);
+    }
+
+    #[test]
+    fn dissipates_in_both_directions() {
+        let d = Damper::thesis();
+        for v in [-2.0, -0.3, -1e-6, 1e-6, 0.3, 2.0] {
+            assert!(d.force(v) * v > 0.0, "v = {v}: F = {}", d.force(v));
+        }
+    }
+}

@@ -1,0 +1,274 @@
+//! Terrain under each road wheel (Ch. 3.3, 6.3, 6.4; MODEL-NOTES N18, N19).
+//!
+//! - `Bump`: the semicircular obstacle of radius r_B. Wheel i is at x_i(t) = x_o + (L_i − L_1)
+//!   − X(t) from the bump centre, X(t) = ∫ v_x dt the distance travelled, and sees
+//!   y_Ri = sqrt(r_B² − x_i²) for |x_i| < r_B (N18). The profile has infinite slope at its
+//!   edges: [`Bump::event_distances`] gives the distances at which a wheel enters, crosses the
+//!   centre of, and leaves the bump, so that the integrator stops there.
+//! - `Harmonic`: y_Ri = Y sin(2π f (t − t_0)), in phase at all wheels (N19), from rest at t_0.
+//! - `Input`: the elevations are supplied from outside (a terrain model).
+
+use super::geometry::N_STATIONS;
+use super::ParamError;
+
+/// Semicircle of radius `r_b` centred at 0, evaluated at signed distance `x` (m).
+#[inline]
+pub fn semicircle(r_b: f64, x: f64) -> f64 {
+    let s = r_b * r_b - x * x;
+    if s > 0.0 {
+        s.sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// The semicircular bump (N18).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bump {
+    /// Bump radius r_B (m).
+    pub r_b: f64,
+    /// Distance from wheel 1's contact point to the bump centre at the start, x_o (m).
+    pub x_o: f64,
+    /// L_i − L_1 (m): how far wheel i trails wheel 1.
+    pub offsets: [f64; N_STATIONS],
+}
+
+impl Bump {
+    pub fn new(r_b: f64, x_o: f64, l: &[f64; N_STATIONS]) -> Result<Self, ParamError> {
+        if !(r_b.is_finite() && r_b > 0.0) {
+            return Err(ParamError(format!("terrain.r_B = {r_b} m must be > 0")));
+        }
+        if !x_o.is_finite() {
+            return Err(ParamError(format!("terrain.x_o = {x_o} m is not finite")));
+        }
+        let mut offsets = [0.0; N_STATIONS];
+        for i in 0..N_STATIONS {
+            offsets[i] = l[i] - l[0];
+        }
+        Ok(Bump { r_b, x_o, offsets })
+    }
+
+    /// Wheel i's position relative to the bump centre after travelling `distance` (m).
+    #[inline]
+    pub fn wheel_position(&self, i: usize, distance: f64) -> f64 {
+        self.x_o + self.offsets[i] - distance
+    }
+
+    /// Elevation under each wheel after travelling `distance` (m).
+    #[inline]
+    pub fn elevations(&self, distance: f64) -> [f64; N_STATIONS] {
+        let mut y = [0.0; N_STATIONS];
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi = semicircle(self.r_b, self.wheel_position(i, distance));
+        }
+        y
+    }
+
+    /// Distances travelled at which some wheel is at the bump's entry edge, centre or exit
+    /// edge (x_i = +r_B, 0, −r_B), ascending.
+    pub fn event_distances(&self) -> [f64; 3 * N_STATIONS] {
+        let mut d = [0.0; 3 * N_STATIONS];
+        for i in 0..N_STATIONS {
+            let c = self.x_o + self.offsets[i];
+            d[3 * i] = c - self.r_b;
+            d[3 * i + 1] = c;
+            d[3 * i + 2] = c + self.r_b;
+        }
+        d.sort_by(f64::total_cmp);
+        d
+    }
+}
+
+/// Harmonic terrain in phase at all wheels (N19).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Harmonic {
+    /// Amplitude Y (m).
+    pub y: f64,
+    /// Frequency f (Hz).
+    pub f: f64,
+    /// Time at which the excitation starts from zero (s).
+    pub t_0: f64,
+}
+
+impl Harmonic {
+    pub fn new(y: f64, f: f64, t_0: f64) -> Result<Self, ParamError> {
+        if !y.is_finite() {
+            return Err(ParamError(format!("terrain.Y = {y} m is not finite")));
+        }
+        if !(f.is_finite() && f >= 0.0) {
+            return Err(ParamError(format!("terrain.f = {f} Hz must be >= 0")));
+        }
+        Ok(Harmonic { y, f, t_0 })
+    }
+
+    /// Elevation (the same under every wheel) at time `t` (s).
+    #[inline]
+    pub fn elevation(&self, t: f64) -> f64 {
+        self.y * (2.0 * std::f64::consts::PI * self.f * (t - self.t_0)).sin()
+    }
+}
+
+/// Terrain elevations from outside, linear over a communication step:
+/// y_Ri(t) = y[i] + dy[i] (t − t_c).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadInput {
+    pub t_c: f64,
+    pub y: [f64; N_STATIONS],
+    pub dy: [f64; N_STATIONS],
+}
+
+impl RoadInput {
+    pub const FLAT: RoadInput = RoadInput { t_c: 0.0, y: [0.0; N_STATIONS], dy: [0.0; N_STATIONS] };
+
+    #[inline]
+    pub fn at(&self, t: f64) -> [f64; N_STATIONS] {
+        let mut y = self.y;
+        for i in 0..N_STATIONS {
+            y[i] += self.dy[i] * (t - self.t_c);
+        }
+        y
+    }
+}
+
+/// Which terrain the wheels see.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Terrain {
+    Input,
+    Bump(Bump),
+    Harmonic(Harmonic),
+}
+
+impl Terrain {
+    /// Elevations under the wheels at time `t` after travelling `distance`.
+    #[inline]
+    pub fn elevations(&self, t: f64, distance: f64, input: &RoadInput) -> [f64; N_STATIONS] {
+        match self {
+            Terrain::Input => input.at(t),
+            Terrain::Bump(b) => b.elevations(distance),
+            Terrain::Harmonic(h) => [h.elevation(t); N_STATIONS],
+        }
+    }
+}
+
+/// Forward motion over one communication step: v_x(t) = v_c + a_c (t − t_c) (an input,
+/// linear over the step), so the distance travelled X(t) is exactly quadratic in time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Drive {
+    pub t_c: f64,
+    /// Distance travelled at t_c (m).
+    pub x_c: f64,
+    /// Forward speed at t_c (m/s).
+    pub v_c: f64,
+    /// Forward acceleration over the step (m/s²).
+    pub a_c: f64,
+}
+
+impl Drive {
+    /// Distance travelled at time `t`.
+    #[inline]
+    pub fn distance(&self, t: f64) -> f64 {
+        let tau = t - self.t_c;
+        self.x_c + tau * (self.v_c + 0.5 * self.a_c * tau)
+    }
+
+    /// Forward speed at time `t`.
+    #[inline]
+    pub fn speed(&self, t: f64) -> f64 {
+        self.v_c + self.a_c * (t - self.t_c)
+    }
+
+    /// Every time in (t_c, t_c + h) at which the distance travelled equals one of `marks`,
+    /// ascending — the breakpoints of the step (distance events become time events because
+    /// the speed is known over the step).
+    pub fn crossing_times(&self, h: f64, marks: &[f64]) -> Vec<f64> {
+        let mut out = Vec::new();
+        for &m in marks {
+            // x_c + v τ + ½ a τ² = m  ⇔  ½ a τ² + v τ − (m − x_c) = 0.
+            let c = self.x_c - m;
+            let (a, b) = (0.5 * self.a_c, self.v_c);
+            let mut push = |tau: f64| {
+                if tau > 0.0 && tau < h && tau.is_finite() {
+                    out.push(self.t_c + tau);
+                }
+            };
+            if a.abs() * h <= 1e-12 * b.abs().max(1e-300) || a == 0.0 {
+                if b != 0.0 {
+                    push(-c / b);
+                }
+            } else {
+                let disc = b * b - 4.0 * a * c;
+                if disc >= 0.0 {
+                    // Numerically stable roots.
+                    let s = disc.sqrt();
+                    let qq = -0.5 * (b + s.copysign(b));
+                    if qq != 0.0 {
+                        push(c / qq);
+                        push(qq / a);
+                    } else {
+                        push(0.0);
+                    }
+                }
+            }
+        }
+        out.sort_by(f64::total_cmp);
+        out.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * x.abs().max(1.0));
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const L: [f64; 5] = [0.362, 1.028, 1.695, 2.362, 3.029];
+
+    #[test]
+    fn each_wheel_sees_the_bump_at_its_own_position() {
+        let b = Bump::new(0.2032, 2.5, &L).unwrap();
+        // Wheel 1 is over the centre after 2.5 m; wheel 5 after 2.5 + (3.029 − 0.362) = 5.167 m.
+        let y = b.elevations(2.5);
+        assert!((y[0] - 0.2032).abs() < 1e-15);
+        assert_eq!(y[4], 0.0);
+        let y = b.elevations(5.167);
+        assert!((y[4] - 0.2032).abs() < 1e-12);
+        assert_eq!(y[0], 0.0);
+        // Half-way up the front face of wheel 3's bump.
+        let x3 = 2.5 + (1.695 - 0.362) - 0.1;
+        assert!((b.elevations(x3)[2] - (0.2032f64.powi(2) - 0.01).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn event_distances_are_entry_centre_exit_of_every_wheel() {
+        let b = Bump::new(0.3048, 2.5, &L).unwrap();
+        let d = b.event_distances();
+        assert!((d[0] - (2.5 - 0.3048)).abs() < 1e-12);
+        assert!((d[14] - (2.5 + 2.667 + 0.3048)).abs() < 1e-12);
+        assert!(d.windows(2).all(|w| w[0] <= w[1]));
+    }
+
+    #[test]
+    fn crossing_times_for_constant_and_varying_speed() {
+        let dr = Drive { t_c: 1.0, x_c: 2.0, v_c: 4.17, a_c: 0.0 };
+        let t = dr.crossing_times(0.2, &[2.5, 2.0, 10.0]);
+        assert_eq!(t.len(), 1);
+        assert!((t[0] - (1.0 + 0.5 / 4.17)).abs() < 1e-15);
+        let dr = Drive { t_c: 0.0, x_c: 0.0, v_c: 1.0, a_c: 2.0 };
+        // x = τ + τ² = 0.75 at τ = 0.5.
+        let t = dr.crossing_times(1.0, &[0.75]);
+        assert_eq!(t.len(), 1);
+        assert!((t[0] - 0.5).abs() < 1e-15);
+        assert!((dr.distance(t[0]) - 0.75).abs() < 1e-15);
+        // Decelerating through a mark and back: two crossings.
+        let dr = Drive { t_c: 0.0, x_c: 0.0, v_c: 1.0, a_c: -2.0 };
+        let t = dr.crossing_times(1.0, &[0.1875]);
+        assert_eq!(t.len(), 2, "{t:?}");
+        assert!((t[0] - 0.25).abs() < 1e-14 && (t[1] - 0.75).abs() < 1e-14, "{t:?}");
+    }
+
+    #[test]
+    fn harmonic_starts_from_zero_in_phase() {
+        let h = Harmonic::new(0.025, 2.0, 0.5).unwrap();
+        assert_eq!(h.elevation(0.5), 0.0);
+        assert!((h.elevation(0.625) - 0.025).abs() < 1e-15);
+    }
+}
