@@ -224,7 +224,7 @@ mod tests {
         let v = Vehicle::new(&VehicleParams::thesis(StationKind::CONVENTIONAL)).unwrap();
         let modes = v.modes();
         for m in &modes {
-            eprintln!("{:8.3} Hz  hull share {:.3}", m.frequency, m.hull_share);
+            eprintln!("{:8.3} Hz  hull share {:.3}  shape {:?}", m.frequency, m.hull_share, m.shape.as_slice().iter().map(|x| (x * 1e4).round() / 1e4).collect::<Vec<_>>());
         }
         // Two hull modes (bounce, pitch) in 1–2 Hz (Ch. 6.3, [34]); five wheel modes in 9–14 Hz.
         let hull: Vec<_> = modes.iter().filter(|m| m.hull_share > 0.5).collect();
