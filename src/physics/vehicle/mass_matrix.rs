@@ -67,6 +67,8 @@ pub struct MassMatrix {
     pub m: Mat7,
     pub chol: Cholesky<f64, nalgebra::Const<N_DOF>>,
     pub inv: Mat7,
+    /// M⁻¹ as plain row-major rows: the right-hand side's one matrix–vector product.
+    pub inv_rows: [[f64; N_DOF]; N_DOF],
 }
 
 impl MassMatrix {
@@ -110,7 +112,13 @@ impl MassMatrix {
             )));
         }
         let inv = chol.inverse();
-        Ok(MassMatrix { m, chol, inv })
+        let mut inv_rows = [[0.0; N_DOF]; N_DOF];
+        for (a, row) in inv_rows.iter_mut().enumerate() {
+            for (b, x) in row.iter_mut().enumerate() {
+                *x = inv[(a, b)];
+            }
+        }
+        Ok(MassMatrix { m, chol, inv, inv_rows })
     }
 
     /// Kinetic energy ½ q̇ᵀ M q̇ (J).
@@ -138,6 +146,7 @@ mod tests {
         assert!(eig.iter().all(|&e| e > 0.0), "{eig}");
         // M⁻¹ from the factor is the inverse.
         assert!((mm.m * mm.inv - Mat7::identity()).abs().max() < 1e-10);
+        assert_eq!(mm.inv_rows[2][5], mm.inv[(2, 5)]);
     }
 
     #[test]
