@@ -1,6 +1,7 @@
 //! One file per FMU: glue between physics and the model contract.
 
 pub mod generated;
+pub mod vehicle;
 
 use crate::model::ModelInfo;
 

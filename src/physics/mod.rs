@@ -1,3 +1,4 @@
+//! The thesis physics: pure functions and small structs, SI units, thesis equation numbers.
 //!
 //! Conventions (MODEL-NOTES N1): vertical displacements upward positive from static
 //! equilibrium; strut compression positive when the strut shortens; strut forces positive when

@@ -4,17 +4,20 @@
 //!   M q̈ = −∂U_track/∂q − Σ_i T_i(ρ_i) ∂ρ_i/∂q − Σ_i F_i ∂δ_i/∂q
 //!
 //! with M from A.10/A.15 (constant), U_track the tire/pad and track springs (A.17, A.18),
-//! T_i the torsion-bar torque with arm stops (N14), F_i the axial force of a damper (N15) or a
-//! hydropneumatic strut (N16, dynamic part: static forces balance gravity and cancel, N1).
+//! T_i the torsion-bar torque with arm stops (N14), F_i the axial force of a damper (N15) or the
+//! dynamic force of a hydropneumatic strut (N16; static forces balance gravity and cancel, N1).
 //! Every term vanishes at q = q̇ = 0 on flat ground: at rest nothing moves.
 //!
-//! State vector y = (q, q̇, internal states of the axial elements).
+//! State vector y = (q, q̇, internal states of the compressible struts, 4 per strut).
+
+use crate::physics::strut::{DomainError, StrutOutputs, StrutParams};
 
 use super::damper::Damper;
 use super::geometry::{yw, Kinematics, VehicleGeometry, N_DOF, N_STATIONS, PHI, YH};
-use super::mass_matrix::{Inertia, MassMatrix};
+use super::hp_station::{static_force, HpStation, Sizing};
+use super::mass_matrix::{Inertia, Mat7, MassMatrix};
 use super::station::{Conventional, StationKind};
-use super::stiffness::StationRates;
+use super::stiffness::{Mode, StationRates};
 use super::torsion_bar::TorsionBar;
 use super::track::{Track, TrackParams};
 use super::ParamError;
@@ -22,7 +25,23 @@ use super::ParamError;
 /// Number of mechanical states (q, q̇).
 pub const N_MECH: usize = 2 * N_DOF;
 
-/// Parameters of the conventional parts of the vehicle (Tables 4.1–4.3) and the station kinds.
+/// A strut left its physical domain (gas or chamber volume ≤ 0, non-finite state).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationDomainError {
+    /// Station index 0 … 4.
+    pub station: usize,
+    pub error: DomainError,
+}
+
+impl std::fmt::Display for StationDomainError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "strut of station[{}]: {}", self.station + 1, self.error)
+    }
+}
+
+impl std::error::Error for StationDomainError {}
+
+/// Parameters of the vehicle (Tables 4.1–4.3), the station kinds and the struts.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VehicleParams {
     pub geometry: VehicleGeometry,
@@ -31,10 +50,13 @@ pub struct VehicleParams {
     pub torsion_bar: TorsionBar,
     pub damper: Damper,
     pub kinds: [StationKind; N_STATIONS],
+    /// Strut of every hydropneumatic station (Table 4.2, N16).
+    pub strut: StrutParams,
+    pub sizing: Sizing,
 }
 
 impl VehicleParams {
-    /// Tables 4.1–4.3 with the given station kinds.
+    /// Tables 4.1–4.3 with the given station kinds; struts per Table 4.2 and N16.
     pub fn thesis(kinds: [StationKind; N_STATIONS]) -> Self {
         VehicleParams {
             geometry: VehicleGeometry::thesis(),
@@ -43,7 +65,38 @@ impl VehicleParams {
             torsion_bar: TorsionBar::thesis(),
             damper: Damper::thesis(),
             kinds,
+            strut: thesis_strut(),
+            sizing: Sizing::Equilibrium,
         }
+    }
+}
+
+/// Table 4.2 strut with MODEL-NOTES N16 (stops K_s = 3e7 N/m, d = 0.1 m; M_fp = 0;
+/// incompressible) and N4's chamber-volume rule for A_p = 0.012 m² (compressible variant).
+pub fn thesis_strut() -> StrutParams {
+    StrutParams {
+        a_p: 0.012,
+        alpha: 1.0,
+        m_fp: 0.0,
+        rho: 797.68,
+        n_orifices: 4,
+        c_d: 0.8,
+        a_o: 3.17e-5,
+        f_f: 444.8,
+        f_cf: 0.0,
+        dv_p: 0.001,
+        p_g1: 850_000.0,
+        v_g1: 1.401e-3,
+        gamma: 1.4,
+        p_at: 101_300.0,
+        k_s: 3.0e7,
+        d_1: 0.1,
+        d_2: 0.1,
+        fluid: crate::physics::strut::Fluid::Incompressible,
+        beta: 1.374e9,
+        v_1: 2.4e-3,
+        v_2: 2.4e-3,
+        dp_laminar: 10.0,
     }
 }
 
@@ -51,6 +104,8 @@ impl VehicleParams {
 #[derive(Debug, Clone)]
 pub enum StationModel {
     Conventional(Conventional),
+    /// The strut and the offset of its internal states in y.
+    Hydropneumatic(HpStation, usize),
 }
 
 /// Kinematic and force state of one station at one instant (outputs, diagnostics).
@@ -68,6 +123,8 @@ pub struct StationState {
     pub force: f64,
     /// Torsion-bar torque (N m).
     pub torque: f64,
+    /// Strut outputs at a hydropneumatic station.
+    pub strut: Option<StrutOutputs>,
 }
 
 /// The vehicle: kinematics, factored mass matrix, track, stations.
@@ -77,11 +134,15 @@ pub struct Vehicle {
     pub mass: MassMatrix,
     pub track: Track,
     pub stations: [StationModel; N_STATIONS],
+    /// Static force of the hydropneumatic stations (N17), N.
+    pub f_static: f64,
+    n_states: usize,
 }
 
 impl Vehicle {
-    /// Build the vehicle: validate, derive the kinematics, assemble and factor M.
-    pub fn new(p: &VehicleParams) -> Result<Self, ParamError> {
+    /// Build the vehicle: validate, derive the kinematics, size the struts, assemble and factor
+    /// M. Returns the vehicle and the struts' design warnings.
+    pub fn new(p: &VehicleParams) -> Result<(Self, Vec<String>), ParamError> {
         let kin = Kinematics::new(&p.geometry)?;
         let track = Track::new(&p.track, &kin)?;
         if p.kinds.iter().any(|k| *k != StationKind::Hydropneumatic) {
@@ -90,8 +151,18 @@ impl Vehicle {
         if p.kinds.contains(&StationKind::TorsionBarDamper) {
             p.damper.validate()?;
         }
+        let g = &p.geometry;
+        let f_static = static_force(p.sizing, p.inertia.m_h, &kin, g.r_arm, g.r_s, g.theta_o);
+        let mut warnings = Vec::new();
+        let mut hp: Option<HpStation> = None;
+        if p.kinds.contains(&StationKind::Hydropneumatic) {
+            let (st, w) = HpStation::new(&p.strut, f_static)?;
+            warnings = w;
+            hp = Some(st);
+        }
         let mut stations = Vec::with_capacity(N_STATIONS);
-        let m_axial = [0.0; N_STATIONS];
+        let mut m_axial = [0.0; N_STATIONS];
+        let mut offset = N_MECH;
         for (i, kind) in p.kinds.iter().enumerate() {
             stations.push(match kind {
                 StationKind::TorsionBar => StationModel::Conventional(Conventional { bar: p.torsion_bar, damper: None }),
@@ -99,13 +170,149 @@ impl Vehicle {
                     StationModel::Conventional(Conventional { bar: p.torsion_bar, damper: Some(p.damper) })
                 }
                 StationKind::Hydropneumatic => {
-                    return Err(ParamError(format!("station[{}].kind: hydropneumatic station needs the strut model", i + 1)))
+                    let st = hp.expect("built above");
+                    m_axial[i] = st.axial_inertia();
+                    let here = offset;
+                    offset += st.n_states();
+                    StationModel::Hydropneumatic(st, here)
                 }
             });
         }
         let mass = MassMatrix::new(&kin, &p.inertia, &m_axial)?;
         let stations: [StationModel; N_STATIONS] = stations.try_into().expect("five stations");
-        Ok(Vehicle { kin, mass, track, stations })
+        Ok((Vehicle { kin, mass, track, stations, f_static, n_states: offset }, warnings))
+    }
+
+    /// Total length of the state vector.
+    pub fn n_states(&self) -> usize {
+        self.n_states
+    }
+
+    /// The state at static equilibrium: q = q̇ = 0, struts at their static internal state.
+    pub fn static_state(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.n_states];
+        for m in &self.stations {
+            if let StationModel::Hydropneumatic(st, off) = m {
+                if st.compressible() {
+                    y[*off..*off + 4].copy_from_slice(&st.static_state());
+                }
+            }
+        }
+        y
+    }
+
+    /// Generalized forces Q and, for compressible struts, their internal rates into `dy`.
+    #[inline]
+    fn forces(
+        &self,
+        y: &[f64],
+        y_r: &[f64; N_STATIONS],
+        u: &[f64; N_STATIONS],
+        dy: &mut [f64],
+    ) -> Result<[f64; N_DOF], StationDomainError> {
+        let mut q = [0.0; N_DOF];
+        let mut qd = [0.0; N_DOF];
+        q.copy_from_slice(&y[..N_DOF]);
+        qd.copy_from_slice(&y[N_DOF..N_MECH]);
+        let mut f = [0.0; N_DOF];
+        self.track.add_forces(&q, y_r, &mut f);
+        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
+            let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
+            let (torque, axial) = match model {
+                StationModel::Conventional(c) => {
+                    let rho = k.rho.eval(yh, ph, ywi);
+                    let fa = match &c.damper {
+                        Some(d) => d.force(k.delta.eval(qd[YH], qd[PHI], qd[yw(i)])),
+                        None => 0.0,
+                    };
+                    (c.bar.torque(rho), fa)
+                }
+                StationModel::Hydropneumatic(st, off) => {
+                    let s = k.delta.eval(yh, ph, ywi);
+                    let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
+                    let n = st.n_states();
+                    let fa = st
+                        .force_dyn(s, v, u[i], &y[*off..*off + n], &mut dy[*off..*off + n])
+                        .map_err(|error| StationDomainError { station: i, error })?;
+                    (0.0, fa)
+                }
+            };
+            // Q = −T ∂ρ/∂q − F ∂δ/∂q (A.17; N13 virtual work along the shock axis).
+            f[YH] -= torque * k.rho.c_yh + axial * k.delta.c_yh;
+            f[PHI] -= torque * k.rho.c_phi + axial * k.delta.c_phi;
+            f[yw(i)] -= torque * k.rho.c_yw + axial * k.delta.c_yw;
+        }
+        Ok(f)
+    }
+
+    #[inline]
+    fn solve(&self, f: &[f64; N_DOF], acc: &mut [f64]) {
+        for (a, row) in acc.iter_mut().zip(&self.mass.inv_rows) {
+            *a = row.iter().zip(f).map(|(m, f)| m * f).sum();
+        }
+    }
+
+    /// Right-hand side dy/dt at terrain elevations `y_r` and orifice factors `u`.
+    #[inline]
+    pub fn rhs(&self, y: &[f64], y_r: &[f64; N_STATIONS], u: &[f64; N_STATIONS], dy: &mut [f64]) -> Result<(), StationDomainError> {
+        let f = self.forces(y, y_r, u, dy)?;
+        dy[..N_DOF].copy_from_slice(&y[N_DOF..N_MECH]);
+        self.solve(&f, &mut dy[N_DOF..N_MECH]);
+        Ok(())
+    }
+
+    /// Accelerations q̈ and every station's state at `y`.
+    pub fn evaluate(
+        &self,
+        y: &[f64],
+        y_r: &[f64; N_STATIONS],
+        u: &[f64; N_STATIONS],
+    ) -> Result<([f64; N_DOF], [StationState; N_STATIONS]), StationDomainError> {
+        let mut dy = [0.0; super::ode::N_MAX];
+        let f = self.forces(y, y_r, u, &mut dy[..self.n_states])?;
+        let mut acc = [0.0; N_DOF];
+        self.solve(&f, &mut acc);
+        let (q, qd) = (&y[..N_DOF], &y[N_DOF..N_MECH]);
+        let mut st = [StationState::default(); N_STATIONS];
+        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
+            let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
+            let s = k.delta.eval(yh, ph, ywi);
+            let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
+            let rho = k.rho.eval(yh, ph, ywi);
+            let mut out = StationState { theta: k.theta.eval(yh, ph, ywi), rho, s, v, ..Default::default() };
+            match model {
+                StationModel::Conventional(c) => {
+                    out.torque = c.bar.torque(rho);
+                    out.force = c.damper.map_or(0.0, |d| d.force(v));
+                }
+                StationModel::Hydropneumatic(hp, off) => {
+                    let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
+                    let o = hp
+                        .outputs(s, v, a, u[i], &y[*off..*off + hp.n_states()])
+                        .map_err(|error| StationDomainError { station: i, error })?;
+                    out.force = o.f;
+                    out.strut = Some(o);
+                }
+            }
+            st[i] = out;
+        }
+        Ok((acc, st))
+    }
+
+    /// Mechanical energy about static: ½ q̇ᵀ M q̇ + U_track + Σ bar energy (J). Exact for
+    /// conventional stations (a strut's gas energy is not included).
+    pub fn energy(&self, y: &[f64], y_r: &[f64; N_STATIONS]) -> f64 {
+        let mut q = [0.0; N_DOF];
+        let mut qd = [0.0; N_DOF];
+        q.copy_from_slice(&y[..N_DOF]);
+        qd.copy_from_slice(&y[N_DOF..N_MECH]);
+        let mut e = self.mass.kinetic_energy(&qd) + self.track.energy(&q, y_r);
+        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
+            if let StationModel::Conventional(c) = model {
+                e += c.bar.energy(k.rho.eval(q[YH], q[PHI], q[yw(i)]));
+            }
+        }
+        e
     }
 
     /// Linear rates of each station about static (for the modal analysis).
@@ -114,146 +321,118 @@ impl Vehicle {
         for (ri, model) in r.iter_mut().zip(&self.stations) {
             match model {
                 StationModel::Conventional(c) => ri.k_torsion = c.bar.rate(0.0),
+                StationModel::Hydropneumatic(h, _) => ri.k_axial = h.static_rate(),
             }
         }
         r
     }
 
     /// Linearised stiffness about static.
-    pub fn linear_stiffness(&self) -> super::mass_matrix::Mat7 {
+    pub fn linear_stiffness(&self) -> Mat7 {
         super::stiffness::assemble(&self.kin, &self.track, &self.station_rates())
     }
 
     /// Undamped natural modes about static, ascending in frequency.
-    pub fn modes(&self) -> Vec<super::stiffness::Mode> {
+    pub fn modes(&self) -> Vec<Mode> {
         super::stiffness::modes(&self.mass, &self.linear_stiffness())
-    }
-
-    /// Total length of the state vector.
-    pub fn n_states(&self) -> usize {
-        N_MECH
-    }
-
-    /// Generalized forces Q(y, y_R) and the per-station states.
-    #[inline]
-    fn forces(&self, y: &[f64], y_r: &[f64; N_STATIONS], st_out: Option<&mut [StationState; N_STATIONS]>) -> [f64; N_DOF] {
-        let mut q = [0.0; N_DOF];
-        let mut qd = [0.0; N_DOF];
-        q.copy_from_slice(&y[..N_DOF]);
-        qd.copy_from_slice(&y[N_DOF..N_MECH]);
-        let mut f = [0.0; N_DOF];
-        self.track.add_forces(&q, y_r, &mut f);
-        let mut states = [StationState::default(); N_STATIONS];
-        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
-            let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
-            let (vyh, vph, vywi) = (qd[YH], qd[PHI], qd[yw(i)]);
-            let s = k.delta.eval(yh, ph, ywi);
-            let v = k.delta.eval(vyh, vph, vywi);
-            let rho = k.rho.eval(yh, ph, ywi);
-            let (torque, axial, axial_total) = match model {
-                StationModel::Conventional(c) => {
-                    let t = c.bar.torque(rho);
-                    let fa = c.damper.map_or(0.0, |d| d.force(v));
-                    (t, fa, fa)
-                }
-            };
-            // Q = −T ∂ρ/∂q − F ∂δ/∂q (A.17; N13 virtual work along the shock axis).
-            f[YH] -= torque * k.rho.c_yh + axial * k.delta.c_yh;
-            f[PHI] -= torque * k.rho.c_phi + axial * k.delta.c_phi;
-            f[yw(i)] -= torque * k.rho.c_yw + axial * k.delta.c_yw;
-            states[i] = StationState { theta: k.theta.eval(yh, ph, ywi), rho, s, v, force: axial_total, torque };
-        }
-        if let Some(out) = st_out {
-            *out = states;
-        }
-        f
-    }
-
-    /// Right-hand side dy/dt at elevations `y_r` under the wheels.
-    #[inline]
-    pub fn rhs(&self, y: &[f64], y_r: &[f64; N_STATIONS], dy: &mut [f64]) {
-        let f = self.forces(y, y_r, None);
-        dy[..N_DOF].copy_from_slice(&y[N_DOF..N_MECH]);
-        let inv = &self.mass.inv;
-        for a in 0..N_DOF {
-            let mut acc = 0.0;
-            for b in 0..N_DOF {
-                acc += inv[(a, b)] * f[b];
-            }
-            dy[N_DOF + a] = acc;
-        }
-    }
-
-    /// Accelerations q̈ and station states at `y`.
-    pub fn evaluate(&self, y: &[f64], y_r: &[f64; N_STATIONS]) -> ([f64; N_DOF], [StationState; N_STATIONS]) {
-        let mut st = [StationState::default(); N_STATIONS];
-        let f = self.forces(y, y_r, Some(&mut st));
-        let mut acc = [0.0; N_DOF];
-        for a in 0..N_DOF {
-            for b in 0..N_DOF {
-                acc[a] += self.mass.inv[(a, b)] * f[b];
-            }
-        }
-        (acc, st)
-    }
-
-    /// Mechanical energy about static: ½ q̇ᵀ M q̇ + U_track + Σ bar energy (J). Exact for
-    /// conventional stations (the strut's gas energy is not included).
-    pub fn energy(&self, y: &[f64], y_r: &[f64; N_STATIONS]) -> f64 {
-        let mut q = [0.0; N_DOF];
-        let mut qd = [0.0; N_DOF];
-        q.copy_from_slice(&y[..N_DOF]);
-        qd.copy_from_slice(&y[N_DOF..N_MECH]);
-        let mut e = self.mass.kinetic_energy(&qd) + self.track.energy(&q, y_r);
-        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
-            let rho = k.rho.eval(q[YH], q[PHI], q[yw(i)]);
-            match model {
-                StationModel::Conventional(c) => e += c.bar.energy(rho),
-            }
-        }
-        e
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::strut::Fluid;
+    use crate::physics::vehicle::ode::{OrificeInput, VehicleOde, N_MAX};
+    use crate::physics::vehicle::terrain::{Drive, RoadInput, Terrain};
+    use crate::solver::{Method, Settings, SolverState};
+    use StationKind::{Hydropneumatic as H, TorsionBar as T, TorsionBarDamper as D};
 
-    #[test]
-    fn conventional_natural_frequencies_in_the_thesis_bands() {
-        let v = Vehicle::new(&VehicleParams::thesis(StationKind::CONVENTIONAL)).unwrap();
+    const OPEN: [f64; 5] = [1.0; 5];
+
+    fn build(p: &VehicleParams) -> Vehicle {
+        Vehicle::new(p).unwrap().0
+    }
+
+    fn frequencies_in_bands(v: &Vehicle, label: &str) -> Vec<(f64, bool)> {
         let modes = v.modes();
         for m in &modes {
-            eprintln!("{:8.3} Hz  hull share {:.3}  shape {:?}", m.frequency, m.hull_share, m.shape.as_slice().iter().map(|x| (x * 1e4).round() / 1e4).collect::<Vec<_>>());
+            eprintln!("{label}: {:8.3} Hz  hull share {:.3}", m.frequency, m.hull_share);
         }
-        // Two hull modes (bounce, pitch) in 1–2 Hz (Ch. 6.3, [34]); five wheel modes in 9–14 Hz.
+        // Two hull modes (bounce, pitch) in 1–2 Hz (Ch. 6.3, [34]); five wheel modes in 9–14 Hz (C6.5).
         let hull: Vec<_> = modes.iter().filter(|m| m.hull_share > 0.5).collect();
         let wheel: Vec<_> = modes.iter().filter(|m| m.hull_share <= 0.5).collect();
-        assert_eq!(hull.len(), 2);
-        assert_eq!(wheel.len(), 5);
-        assert!(hull.iter().all(|m| (1.0..2.0).contains(&m.frequency)));
-        assert!(wheel.iter().all(|m| (9.0..14.0).contains(&m.frequency)));
+        assert_eq!(hull.len(), 2, "{label}");
+        assert_eq!(wheel.len(), 5, "{label}");
+        assert!(hull.iter().all(|m| (1.0..2.0).contains(&m.frequency)), "{label}: hull modes");
+        assert!(wheel.iter().all(|m| (9.0..14.0).contains(&m.frequency)), "{label}: wheel modes");
+        modes.iter().map(|m| (m.frequency, m.hull_share > 0.5)).collect()
+    }
+
+    #[test]
+    fn natural_frequencies_in_the_thesis_bands() {
+        let conv = frequencies_in_bands(&build(&VehicleParams::thesis(StationKind::CONVENTIONAL)), "conventional");
+        // Pitch 1.464 Hz, bounce 1.743 Hz (documented in docs/vehicle-model.md).
+        assert!((conv[0].0 - 1.464).abs() < 5e-3 && (conv[1].0 - 1.743).abs() < 5e-3, "{conv:?}");
+        let hp = frequencies_in_bands(&build(&VehicleParams::thesis(StationKind::HYDROPNEUMATIC)), "hydropneumatic");
+        let mut p = VehicleParams::thesis(StationKind::HYDROPNEUMATIC);
+        p.sizing = Sizing::ThesisA5;
+        let a5 = frequencies_in_bands(&build(&p), "hydropneumatic thesis_A5");
+        // The equilibrium-sized strut (425.7 kN/m on δ, 325.6 kN/m at the wheel) is stiffer than
+        // the torsion bar it replaces (231.3 kN/m at the wheel), the A.5-sized one softer.
+        assert!(hp[1].0 > conv[1].0 && a5[1].0 < conv[1].0, "{hp:?} {a5:?}");
+    }
+
+    #[test]
+    fn strut_sizing_follows_note_n17() {
+        let v = build(&VehicleParams::thesis(StationKind::HYDROPNEUMATIC));
+        assert!((v.f_static - 19_896.6).abs() < 0.1, "{}", v.f_static);
+        let StationModel::Hydropneumatic(st, _) = &v.stations[0] else { panic!() };
+        assert!((st.strut.stat.p_3phi - 1.7594e6).abs() < 100.0, "{}", st.strut.stat.p_3phi);
+        assert!((st.strut.stat.v_3phi - 0.8332e-3).abs() < 1e-7, "{}", st.strut.stat.v_3phi);
+        assert!((st.static_rate() - 425.7e3).abs() < 100.0, "{}", st.static_rate());
+        let mut p = VehicleParams::thesis(StationKind::HYDROPNEUMATIC);
+        p.sizing = Sizing::ThesisA5;
+        let v = build(&p);
+        assert!((v.f_static - 9_023.0).abs() < 1.0, "{}", v.f_static);
+        let StationModel::Hydropneumatic(st, _) = &v.stations[4] else { panic!() };
+        assert!((st.strut.stat.p_3phi - 0.8532e6).abs() < 200.0, "{}", st.strut.stat.p_3phi);
+        assert!((st.static_rate() - 123.1e3).abs() < 100.0, "{}", st.static_rate());
     }
 
     #[test]
     fn at_rest_on_flat_ground_nothing_accelerates() {
-        for kinds in [StationKind::CONVENTIONAL, [StationKind::TorsionBar; 5], [StationKind::TorsionBarDamper; 5]] {
-            let v = Vehicle::new(&VehicleParams::thesis(kinds)).unwrap();
-            let y = vec![0.0; v.n_states()];
-            let mut dy = vec![1.0; v.n_states()];
-            v.rhs(&y, &[0.0; 5], &mut dy);
-            assert!(dy.iter().all(|&d| d == 0.0), "{kinds:?}: {dy:?}");
+        let mixes = [[D, T, T, T, D], [H, T, T, T, H], [T; 5], [D; 5], [H; 5], [H, D, T, D, H], [T, H, D, H, T]];
+        for fluid in [Fluid::Incompressible, Fluid::Compressible] {
+            for kinds in mixes {
+                let mut p = VehicleParams::thesis(kinds);
+                p.strut.fluid = fluid;
+                p.strut.m_fp = 1.0;
+                let v = build(&p);
+                let y = v.static_state();
+                let mut dy = vec![1.0; v.n_states()];
+                v.rhs(&y, &[0.0; 5], &OPEN, &mut dy).unwrap();
+                assert!(dy.iter().all(|&d| d == 0.0), "{fluid:?} {kinds:?}: {dy:?}");
+            }
         }
+    }
+
+    #[test]
+    fn compressible_strut_needs_a_floating_piston_mass() {
+        let mut p = VehicleParams::thesis(StationKind::HYDROPNEUMATIC);
+        p.strut.fluid = Fluid::Compressible;
+        p.strut.m_fp = 0.0;
+        let e = Vehicle::new(&p).unwrap_err();
+        assert!(e.0.contains("strut.M_fp"), "{}", e.0);
     }
 
     #[test]
     fn power_balance_of_the_conservative_forces() {
         // d/dt(T + U) = q̇ᵀ(M q̈ + ∂U/∂q) = 0 for the undamped vehicle at any state, including
         // states on the arm stops: checks that the forces are the gradient of the energy.
-        let v = Vehicle::new(&VehicleParams::thesis([StationKind::TorsionBar; 5])).unwrap();
+        let v = build(&VehicleParams::thesis([T; 5]));
         let y: Vec<f64> = [0.05, -0.03, 0.12, -0.02, 0.01, 0.2, -0.1, 0.3, 0.1, -0.5, 0.2, 0.4, -0.3, 0.1].to_vec();
         let mut dy = vec![0.0; 14];
-        v.rhs(&y, &[0.0; 5], &mut dy);
+        v.rhs(&y, &[0.0; 5], &OPEN, &mut dy).unwrap();
         let h = 1e-6;
         let (mut yp, mut ym) = (y.clone(), y.clone());
         for k in 0..14 {
@@ -264,7 +443,107 @@ mod tests {
         let scale = v.mass.kinetic_energy(&y[7..14].try_into().unwrap());
         assert!(de.abs() < 1e-6 * scale, "dE/dt = {de} (KE {scale})");
         // Some station is on its stop at this state, so the test covers the nonlinear branch.
-        let (_, st) = v.evaluate(&y, &[0.0; 5]);
+        let (_, st) = v.evaluate(&y, &[0.0; 5], &OPEN).unwrap();
         assert!(st.iter().any(|s| s.rho.abs() > 0.401), "{st:?}");
+    }
+
+    fn run<const N: usize>(v: &Vehicle, terrain: &Terrain, y0: &[f64], v_x: f64, t_end: f64, rtol: f64, h_comm: f64) -> Vec<(f64, Vec<f64>)>
+    where
+        nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
+    {
+        let mut y = [0.0; N];
+        y[..y0.len()].copy_from_slice(y0);
+        let mut s = SolverState::new(0.0, y);
+        let settings = Settings { method: Method::DormandPrince, rtol, h_max: 0.01, ..Settings::default() };
+        let n = (t_end / h_comm).round() as usize;
+        let mut out = vec![(0.0, y0.to_vec())];
+        for k in 0..n {
+            let t = k as f64 * h_comm;
+            let drive = Drive { t_c: t, x_c: v_x * t, v_c: v_x, a_c: 0.0 };
+            let breaks = match terrain {
+                Terrain::Bump(b) => drive.crossing_times(h_comm, &b.event_distances()),
+                _ => Vec::new(),
+            };
+            let ode = VehicleOde { vehicle: v, terrain, drive, road: RoadInput::FLAT, orifice: OrificeInput::OPEN, breaks: &breaks };
+            s.integrate_to(&ode, &settings, (k + 1) as f64 * h_comm).unwrap();
+            out.push(((k + 1) as f64 * h_comm, s.y[..v.n_states()].to_vec()));
+        }
+        out
+    }
+
+    #[test]
+    fn undamped_linear_vehicle_conserves_energy_over_10_s() {
+        // Torsion bars only, amplitudes well inside ±θ_b: linear and undamped.
+        let v = build(&VehicleParams::thesis([T; 5]));
+        let mut y0 = vec![0.0; 14];
+        y0[0] = 0.02; // hull 2 cm up
+        y0[1] = -0.01; // nose down
+        y0[2] = -0.01; // wheel 1 down 1 cm
+        y0[11] = 0.1; // wheel 3 moving up
+        let e0 = v.energy(&y0, &[0.0; 5]);
+        let traj = run::<14>(&v, &Terrain::Input, &y0, 0.0, 10.0, 1e-10, 0.01);
+        let mut worst: f64 = 0.0;
+        for (_, y) in &traj {
+            let (_, st) = v.evaluate(y, &[0.0; 5], &OPEN).unwrap();
+            assert!(st.iter().all(|s| s.rho.abs() < 0.401), "left the linear range");
+            worst = worst.max((v.energy(y, &[0.0; 5]) - e0).abs() / e0);
+        }
+        assert!(worst < 1e-6, "relative energy drift {worst:e}");
+    }
+
+    #[test]
+    fn wheel_5_sees_the_bump_later_by_its_spacing() {
+        let p = VehicleParams::thesis(StationKind::CONVENTIONAL);
+        let v = build(&p);
+        let (r_b, x_o, v_x) = (0.2032, 2.5, 4.17);
+        let bump = crate::physics::vehicle::terrain::Bump::new(r_b, x_o, &p.geometry.l).unwrap();
+        let terrain = Terrain::Bump(bump);
+        let traj = run::<14>(&v, &terrain, &v.static_state(), v_x, 2.5, 1e-6, 1e-3);
+        let first_contact = |i: usize| {
+            traj.iter()
+                .find(|(t, _)| bump.elevations(v_x * t)[i] > 0.0)
+                .map(|(t, _)| *t)
+                .unwrap()
+        };
+        let delay = first_contact(4) - first_contact(0);
+        let expect = (p.geometry.l[4] - p.geometry.l[0]) / v_x;
+        assert!((delay - expect).abs() <= 1.001e-3, "delay {delay} vs {expect}");
+        // Each wheel's response peaks after its own bump centre, wheel 5 about the spacing later.
+        let peak = |i: usize| traj.iter().max_by(|a, b| a.1[2 + i].total_cmp(&b.1[2 + i])).unwrap().0;
+        let (p1, p5) = (peak(0), peak(4));
+        assert!((p1 - x_o / v_x).abs() < 0.05, "wheel 1 peak at {p1}");
+        assert!(((p5 - p1) - expect).abs() < 0.05, "wheel 5 peak {p5} vs wheel 1 {p1}");
+    }
+
+    #[test]
+    fn compressible_with_stiff_fluid_tracks_incompressible_over_the_bump() {
+        let mut p = VehicleParams::thesis(StationKind::HYDROPNEUMATIC);
+        p.strut.m_fp = 1.0;
+        let inc = build(&p);
+        p.strut.fluid = Fluid::Compressible;
+        // A nearly rigid fluid: the compressible model must converge to the incompressible one.
+        p.strut.beta = 1e11;
+        let com = build(&p);
+        let bump = crate::physics::vehicle::terrain::Bump::new(0.2032, 0.5, &p.geometry.l).unwrap();
+        let terrain = Terrain::Bump(bump);
+        let a = run::<14>(&inc, &terrain, &inc.static_state(), 4.17, 0.6, 1e-7, 1e-3);
+        let settings_check = com.n_states();
+        assert_eq!(settings_check, N_MECH + 8);
+        let mut y = [0.0; N_MAX];
+        y[..com.n_states()].copy_from_slice(&com.static_state());
+        let mut s = SolverState::new(0.0, y);
+        let settings = Settings { method: Method::Rosenbrock, rtol: 1e-7, h_max: 0.01, ..Settings::default() };
+        let mut worst: f64 = 0.0;
+        let peak = a.iter().map(|(_, y)| y[2].abs()).fold(0.0, f64::max);
+        for k in 0..600 {
+            let t = k as f64 * 1e-3;
+            let drive = Drive { t_c: t, x_c: 4.17 * t, v_c: 4.17, a_c: 0.0 };
+            let breaks = drive.crossing_times(1e-3, &bump.event_distances());
+            let ode = VehicleOde { vehicle: &com, terrain: &terrain, drive, road: RoadInput::FLAT, orifice: OrificeInput::OPEN, breaks: &breaks };
+            s.integrate_to(&ode, &settings, t + 1e-3).unwrap();
+            worst = worst.max((s.y[2] - a[k + 1].1[2]).abs());
+        }
+        assert!(peak > 0.05, "wheel 1 peak {peak}");
+        assert!(worst < 0.005 * peak, "compressible vs incompressible wheel 1: {worst} of {peak}");
     }
 }

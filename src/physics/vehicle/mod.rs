@@ -9,7 +9,9 @@
 pub mod damper;
 pub mod dynamics;
 pub mod geometry;
+pub mod hp_station;
 pub mod mass_matrix;
+pub mod ode;
 pub mod station;
 pub mod stiffness;
 pub mod terrain;
@@ -18,7 +20,7 @@ pub mod track;
 
 use std::fmt;
 
-pub use dynamics::{StationModel, StationState, Vehicle, N_MECH};
+pub use dynamics::{StationDomainError, StationModel, StationState, Vehicle, VehicleParams, N_MECH};
 pub use geometry::{Kinematics, VehicleGeometry, N_DOF, N_STATIONS};
 pub use station::StationKind;
 

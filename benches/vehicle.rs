@@ -1,0 +1,75 @@
+//! TrackedVehicle throughput: the 5 s run over the 0.3048 m bump at 6.94 m/s (Ch. 6.4.1),
+//! tolerance 1e-6, incompressible struts, 1 ms communication step, through the model contract
+//! (what `fmi2DoStep` calls), for each station configuration. Reports simulated seconds per
+//! wall second (target ≥ 5,000× real time on one core).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use hydropneumatic::model::{Experiment, InputSignal, Model, NoLog, Values};
+use hydropneumatic::models::vehicle::{gen, Vehicle};
+
+const T_END: f64 = 5.0;
+const H: f64 = 1e-3;
+
+fn configured(kinds: [i32; 5]) -> Values {
+    let mut v = Values::from_start(&gen::INFO);
+    let slots = [
+        gen::integer::STATION_1_KIND,
+        gen::integer::STATION_2_KIND,
+        gen::integer::STATION_3_KIND,
+        gen::integer::STATION_4_KIND,
+        gen::integer::STATION_5_KIND,
+    ];
+    for (s, k) in slots.iter().zip(kinds) {
+        v.integers[*s] = k;
+    }
+    v.reals[gen::real::TERRAIN_R_B] = 0.3048;
+    v.reals[gen::real::V_X] = 6.94;
+    v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::INCOMPRESSIBLE;
+    v
+}
+
+/// One 5 s run; returns the final hull bounce so that the work cannot be optimised away.
+fn run(values: &Values) -> f64 {
+    let exp = Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: Some(T_END) };
+    let mut m = Vehicle::initialize(values, &exp, &mut NoLog).expect("valid configuration");
+    let ders = vec![0.0; values.reals.len()];
+    let mut out = values.clone();
+    let n = (T_END / H).round() as usize;
+    for k in 0..n {
+        let t = k as f64 * H;
+        let inputs = InputSignal { t_c: t, reals: &values.reals, ders: &ders };
+        m.do_step(t, H, values, &inputs, &mut NoLog).expect("step");
+        m.outputs(&mut out);
+    }
+    out.reals[gen::real::Y_H]
+}
+
+fn bench(c: &mut Criterion) {
+    let configs: [(&str, [i32; 5]); 4] = [
+        ("conventional_21112", [2, 1, 1, 1, 2]),
+        ("hydropneumatic_31113", [3, 1, 1, 1, 3]),
+        ("all_hydropneumatic_33333", [3, 3, 3, 3, 3]),
+        ("all_torsion_bar_11111", [1, 1, 1, 1, 1]),
+    ];
+    let mut group = c.benchmark_group("vehicle_bump_0.3048m_6.94mps_5s");
+    group.sample_size(20);
+    for (name, kinds) in configs {
+        let values = configured(kinds);
+        group.bench_function(name, |b| b.iter(|| black_box(run(black_box(&values)))));
+        // The headline figure, from a few timed runs after criterion's own measurement.
+        let reps = 10;
+        let start = Instant::now();
+        for _ in 0..reps {
+            black_box(run(&values));
+        }
+        let wall = start.elapsed().as_secs_f64() / reps as f64;
+        println!("{name}: {:.0} simulated s per wall s ({:.3} ms per 5 s run)", T_END / wall, wall * 1e3);
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

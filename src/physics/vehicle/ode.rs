@@ -1,0 +1,101 @@
+//! The vehicle as an [`OdeSystem`] over one communication step: terrain from the distance
+//! travelled (quadratic in time, the speed being linear over the step), orifice commands
+//! linear over the step, and the bump's entry/centre/exit times as breakpoints (N18).
+
+use crate::solver::OdeSystem;
+
+use super::dynamics::{StationDomainError, StationModel, Vehicle, N_MECH};
+use super::geometry::{N_DOF, N_STATIONS};
+use super::terrain::{Drive, RoadInput, Terrain};
+
+/// Largest state vector: the mechanical states and four per compressible strut at every
+/// station.
+pub const N_MAX: usize = N_MECH + 4 * N_STATIONS;
+
+/// Orifice factors over a step: u_i(t) = u[i] + du[i] (t − t_c).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrificeInput {
+    pub t_c: f64,
+    pub u: [f64; N_STATIONS],
+    pub du: [f64; N_STATIONS],
+}
+
+impl OrificeInput {
+    pub const OPEN: OrificeInput = OrificeInput { t_c: 0.0, u: [1.0; N_STATIONS], du: [0.0; N_STATIONS] };
+
+    #[inline]
+    pub fn at(&self, t: f64) -> [f64; N_STATIONS] {
+        let mut u = self.u;
+        for i in 0..N_STATIONS {
+            u[i] += self.du[i] * (t - self.t_c);
+        }
+        u
+    }
+}
+
+/// Everything the right-hand side needs over one step.
+pub struct VehicleOde<'a> {
+    pub vehicle: &'a Vehicle,
+    pub terrain: &'a Terrain,
+    pub drive: Drive,
+    pub road: RoadInput,
+    pub orifice: OrificeInput,
+    /// Breakpoint times inside the step, ascending.
+    pub breaks: &'a [f64],
+}
+
+impl VehicleOde<'_> {
+    /// Terrain under the wheels at `t`.
+    #[inline]
+    pub fn elevations(&self, t: f64) -> [f64; N_STATIONS] {
+        self.terrain.elevations(t, self.drive.distance(t), &self.road)
+    }
+
+    /// Absolute-tolerance scales into `s`: 1 cm, 0.01 rad, 0.1 m/s, 0.1 rad/s; strut internal
+    /// states (z_fp, v_fp, p_1, p_2) by 1 cm, 0.1 m/s and the static gas pressure.
+    pub fn fill_scales(&self, s: &mut [f64]) {
+        for (k, v) in s.iter_mut().enumerate() {
+            *v = if k < N_DOF {
+                0.01
+            } else if k < N_MECH {
+                0.1
+            } else {
+                1.0
+            };
+        }
+        for m in &self.vehicle.stations {
+            if let StationModel::Hydropneumatic(st, off) = m {
+                if st.compressible() && *off + 4 <= s.len() {
+                    let p = st.strut.stat.p_3phi;
+                    s[*off..*off + 4].copy_from_slice(&[0.01, 0.1, p, p]);
+                }
+            }
+        }
+    }
+}
+
+impl<const N: usize> OdeSystem<N> for VehicleOde<'_> {
+    type Error = StationDomainError;
+
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), StationDomainError> {
+        let y_r = self.elevations(t);
+        let u = self.orifice.at(t);
+        let n = self.vehicle.n_states();
+        // States beyond this configuration's (padding up to N) stay constant.
+        for d in dy[n..].iter_mut() {
+            *d = 0.0;
+        }
+        self.vehicle.rhs(&y[..n], &y_r, &u, &mut dy[..n])
+    }
+
+    fn scales(&self) -> [f64; N] {
+        let mut out = [1.0; N];
+        self.fill_scales(&mut out);
+        out
+    }
+
+    fn next_breakpoint(&self, t: f64) -> Option<f64> {
+        self.breaks.iter().copied().find(|&b| b > t)
+    }
+}
