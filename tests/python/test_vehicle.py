@@ -1,6 +1,7 @@
 """TrackedVehicle FMU driven through fmpy as a host would (issue 3 tests).
 
-The FMU is looked up in $FMU_DIR (default: <repo>/dist), as written by `cargo xtask dist`.
+The FMU is looked up where conftest.py looks ($HYDROPNEUMATIC_DIST, default <repo>/dist), as
+written by `cargo xtask dist`.
 """
 
 import os
@@ -15,7 +16,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
-FMU = Path(os.environ.get("FMU_DIR", ROOT / "dist")) / "TrackedVehicle.fmu"
+FMU = Path(os.environ.get("HYDROPNEUMATIC_DIST", ROOT / "dist")) / "TrackedVehicle.fmu"
 
 L = [0.362, 1.028, 1.695, 2.362, 3.029]  # Table 4.1, trailing-arm pivots
 
@@ -81,7 +82,7 @@ def drive(unpacked, start, h, t_end, road=None):
             y, dy = road(t)
             fmu.setReal(road_refs, list(y))
             fmu.setRealInputDerivatives(road_refs, [1] * 5, list(dy))
-        assert fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h) == 0
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)  # raises unless fmi2OK
         rows.append([(k + 1) * h] + fmu.getReal(refs))
     fmu.terminate()
     fmu.freeInstance()
