@@ -122,7 +122,12 @@ pub struct Vehicle {
     orifice: OrificeInput,
     warned_theta: bool,
     warned_cavitation: bool,
+    /// Accelerations, station states and terrain at the current time, evaluated once per step
+    /// (the warnings and the outputs both need them).
+    current: Option<Evaluation>,
 }
+
+type Evaluation = ([f64; N_DOF], [StationState; N_STATIONS], [f64; N_STATIONS]);
 
 fn kinds_of(values: &Values) -> Result<[StationKind; N_STATIONS], ModelError> {
     let mut kinds = [StationKind::TorsionBar; N_STATIONS];
@@ -317,7 +322,14 @@ impl Vehicle {
         self.terrain.elevations(t, self.x, &self.road)
     }
 
-    fn evaluate(&self) -> Result<([f64; N_DOF], [StationState; N_STATIONS], [f64; N_STATIONS]), StationDomainError> {
+    fn evaluate(&self) -> Result<Evaluation, StationDomainError> {
+        if let Some(e) = self.current {
+            return Ok(e);
+        }
+        self.evaluate_now()
+    }
+
+    fn evaluate_now(&self) -> Result<Evaluation, StationDomainError> {
         let t = self.time();
         let y_r = self.elevations(t);
         let (acc, st) = self.phys.evaluate(self.state(), &y_r, &self.orifice.at(t))?;
@@ -417,6 +429,11 @@ impl Model for Vehicle {
             orifice,
             warned_theta: false,
             warned_cavitation: false,
+            current: None,
+        })
+        .map(|mut m: Vehicle| {
+            m.current = m.evaluate_now().ok();
+            m
         })
     }
 
@@ -475,8 +492,11 @@ impl Model for Vehicle {
         self.v_x = drive.speed(t + h);
         self.road = road;
         self.orifice = orifice;
-        match self.evaluate() {
-            Ok((_, st, _)) => self.warn_validity(&st, log),
+        match self.evaluate_now() {
+            Ok(e) => {
+                self.current = Some(e);
+                self.warn_validity(&e.1, log);
+            }
             Err(e) => {
                 // Commit only a state whose outputs can be evaluated.
                 (self.integ, self.x, self.v_x, self.road, self.orifice) = before;
@@ -575,6 +595,7 @@ impl Model for Vehicle {
                 }
             }
             m.x = self.x + sign * eps * self.v_x;
+            m.current = None;
             let mut v = values.clone();
             m.outputs(&mut v);
             Some(v.reals[slot])
@@ -654,6 +675,7 @@ impl Model for Vehicle {
         self.orifice = orifice;
         self.warned_theta = warned_theta;
         self.warned_cavitation = warned_cavitation;
+        self.current = self.evaluate_now().ok();
         Ok(())
     }
 }
