@@ -707,6 +707,40 @@ mod tests {
         (m, v)
     }
 
+    struct Collect(Vec<String>);
+    impl Log for Collect {
+        fn log(&mut self, _: crate::model::LogCategory, message: &str) {
+            self.0.push(message.to_string());
+        }
+    }
+
+    #[test]
+    fn large_arm_rotation_and_cavitation_warn_once_per_run() {
+        // 0.3048 m bump at 4.17 m/s, hydropneumatic vehicle: station 3's arm turns ~0.72 rad
+        // (N20) and strut 1's chamber I falls below zero absolute pressure on rebound (N21).
+        let mut v = values();
+        v.integers[integer::STATION_1_KIND] = enums::station_kind::HYDROPNEUMATIC;
+        v.integers[integer::STATION_5_KIND] = enums::station_kind::HYDROPNEUMATIC;
+        v.reals[real::TERRAIN_R_B] = 0.3048;
+        let mut log = Collect(Vec::new());
+        let mut m = Vehicle::initialize(&v, &experiment(), &mut log).unwrap();
+        let ders = vec![0.0; v.reals.len()];
+        let mut max_theta: f64 = 0.0;
+        let mut out = v.clone();
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+            m.do_step(t, 1e-3, &v, &inputs, &mut log).unwrap();
+            m.outputs(&mut out);
+            max_theta = max_theta.max(out.reals[real::STATION_3_THETA].abs());
+        }
+        assert!(max_theta > THETA_WARN, "{max_theta}");
+        let theta_warnings = log.0.iter().filter(|m| m.contains("small-angle")).count();
+        let cavitation_warnings = log.0.iter().filter(|m| m.contains("cavitate")).count();
+        assert_eq!(theta_warnings, 1, "{:?}", log.0);
+        assert_eq!(cavitation_warnings, 1, "{:?}", log.0);
+    }
+
     #[test]
     fn the_fmi_layer_accepts_the_model() {
         let m = crate::fmi2::factory::<Vehicle>();
