@@ -9,7 +9,8 @@
 //! - [`strut_ode`]: the compressible strut's internal state as an ODE under a given motion;
 //! - [`comparator`]: the linear-spring comparator of Ch. 3.5;
 //! - [`excitation`]: base excitations of Ch. 3.3;
-//! - [`isolator`]: the base-excited single-DOF rig of Fig. 2.5b.
+//! - [`isolator`]: the base-excited single-DOF rig of Fig. 2.5b;
+//! - [`vehicle`]: the 7-DOF tracked vehicle of Ch. 4 and App. A.
 
 // `!(x > 0.0)` is deliberate throughout: it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -23,3 +24,4 @@ pub mod isolator;
 pub mod orifice;
 pub mod strut;
 pub mod strut_ode;
+pub mod vehicle;
