@@ -1,0 +1,314 @@
+"""Thin, fast access to our co-simulation FMUs through fmpy.
+
+An :class:`FmuModel` is the extracted FMU and its parsed modelDescription, made once per process
+and path (:func:`load`). An :class:`Instance` is one ``fmpy.fmi2.FMU2Slave``, instantiated once and
+reused for any number of runs: each :meth:`Instance.start` after the first calls ``fmi2Reset``.
+Parameters are set by FMU variable name; enumerations accept their item names
+(``spring="linear"``). Log messages are collected per run instead of printed, and a failed FMI
+call raises :class:`SimulationError` carrying them.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import shutil
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2Real,
+    fmi2True,
+    fmi2ValueReference,
+    free,
+)
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+
+class SimulationError(RuntimeError):
+    """An FMI call failed; ``messages`` holds what the FMU logged during the run."""
+
+    def __init__(self, what: str, messages: Sequence[str]):
+        text = what + ("\n  " + "\n  ".join(messages) if messages else "")
+        super().__init__(text)
+        self.messages = list(messages)
+
+
+def repo_root() -> Path:
+    """Repository root when the package runs from a source checkout (python/ inside the repo)."""
+    here = Path(__file__).resolve()
+    for parent in here.parents:
+        if (parent / "Cargo.toml").is_file() and (parent / "modelDescription").is_dir():
+            return parent
+    return Path.cwd()
+
+
+def default_fmu(identifier: str) -> Path:
+    """Path of ``<identifier>.fmu``: ``$HYDROPNEUMATIC_DIST`` or the repository's ``dist/``."""
+    dist = os.environ.get("HYDROPNEUMATIC_DIST")
+    base = Path(dist) if dist else repo_root() / "dist"
+    return base / f"{identifier}.fmu"
+
+
+@dataclass
+class Variable:
+    name: str
+    vr: int
+    type: str  # Real | Integer | Boolean | Enumeration
+    causality: str
+    variability: str
+    start: object
+    declared_type: str | None
+
+
+class FmuModel:
+    """An extracted FMU with its variables; shared by every instance of the process."""
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = Path(path).resolve()
+        if not self.path.is_file():
+            raise FileNotFoundError(f"FMU not found: {self.path} (build it with `cargo xtask dist`)")
+        self.md = read_model_description(str(self.path))
+        self.guid: str = self.md.guid
+        self.identifier: str = self.md.coSimulation.modelIdentifier
+        self.model_name: str = self.md.modelName
+        self.digest = hashlib.sha256(self.path.read_bytes()).hexdigest()
+        self.unzipdir = extract(str(self.path))
+        self.enums: dict[str, dict[str, int]] = {}
+        for td in self.md.typeDefinitions:
+            if getattr(td, "type", None) == "Enumeration":
+                self.enums[td.name] = {it.name: int(it.value) for it in td.items}
+        self.variables: dict[str, Variable] = {}
+        for v in self.md.modelVariables:
+            self.variables[v.name] = Variable(
+                name=v.name,
+                vr=int(v.valueReference),
+                type=v.type,
+                causality=v.causality,
+                variability=v.variability,
+                start=v.start,
+                declared_type=v.declaredType.name if v.declaredType is not None else None,
+            )
+
+    def var(self, name: str) -> Variable:
+        try:
+            return self.variables[name]
+        except KeyError:
+            raise KeyError(f"{self.model_name} has no variable '{name}'") from None
+
+    def encode(self, name: str, value) -> tuple[Variable, object]:
+        """The variable and the FMI value for ``value`` (enumeration item names are translated)."""
+        v = self.var(name)
+        if v.type == "Enumeration":
+            if isinstance(value, str):
+                items = self.enums.get(v.declared_type or "", {})
+                if value not in items:
+                    raise ValueError(f"{name}: '{value}' is not one of {sorted(items)}")
+                return v, items[value]
+            return v, int(value)
+        if v.type == "Integer":
+            return v, int(value)
+        if v.type == "Boolean":
+            return v, bool(value)
+        return v, float(value)
+
+    def start_value(self, name: str) -> float:
+        v = self.var(name)
+        return float(v.start) if v.start is not None else float("nan")
+
+    def cache_key(self) -> str:
+        """GUID (the interface) and the digest of the packaged file (the physics inside)."""
+        return f"{self.guid}:{self.digest[:16]}"
+
+    def cleanup(self) -> None:
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+_MODELS: dict[Path, FmuModel] = {}
+
+
+def load(path: str | os.PathLike) -> FmuModel:
+    """The process-wide :class:`FmuModel` for ``path`` (extracted on first use)."""
+    key = Path(path).resolve()
+    m = _MODELS.get(key)
+    if m is None:
+        m = FmuModel(key)
+        _MODELS[key] = m
+    return m
+
+
+class Recorder:
+    """Pre-allocated ``fmi2GetReal`` of a fixed set of outputs (no per-call allocation)."""
+
+    def __init__(self, inst: "Instance", names: Sequence[str]):
+        self.names = list(names)
+        vrs = [inst.model.var(n).vr for n in self.names]
+        self._n = len(vrs)
+        self._vr = (fmi2ValueReference * self._n)(*vrs)
+        self._val = (fmi2Real * self._n)()
+        self._view = np.ctypeslib.as_array(self._val)
+        self._inst = inst
+
+    def read(self) -> np.ndarray:
+        f = self._inst.fmu
+        f.fmi2GetReal(f.component, self._vr, self._n, self._val)
+        return self._view
+
+
+class Instance:
+    """One FMU instance reused across runs (``fmi2Reset`` between them)."""
+
+    def __init__(self, model: FmuModel | str | os.PathLike, name: str = "repro"):
+        self.model = model if isinstance(model, FmuModel) else load(model)
+        self.messages: list[str] = []
+        self._callbacks = fmi2CallbackFunctions()
+        self._logger = fmi2CallbackLoggerTYPE(self._log)
+        self._callbacks.logger = self._logger
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            from fmpy.logging import addLoggerProxy
+
+            addLoggerProxy(ctypes.byref(self._callbacks))
+        except Exception:  # the proxy only formats variadic messages; ours are pre-formatted
+            pass
+        self.fmu = FMU2Slave(
+            guid=self.model.guid,
+            unzipDirectory=self.model.unzipdir,
+            modelIdentifier=self.model.identifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate(callbacks=self._callbacks, loggingOn=False)
+        self._fresh = True
+        self.time = 0.0
+
+    def _log(self, env, instance_name, status, category, message):
+        cat = category.decode("utf-8", "replace") if category else ""
+        msg = message.decode("utf-8", "replace") if message else ""
+        self.messages.append(f"[{STATUS[status] if 0 <= status < 6 else status}] {cat}: {msg}")
+
+    def warnings(self) -> list[str]:
+        return [m for m in self.messages if not m.startswith("[OK]")]
+
+    def set(self, values: Mapping[str, object]) -> None:
+        """Set variables by name (Real, Integer, Enumeration by value or item name, Boolean)."""
+        reals, ints, bools = ([], []), ([], []), ([], [])
+        for name, value in values.items():
+            v, x = self.model.encode(name, value)
+            target = {"Real": reals, "Integer": ints, "Enumeration": ints, "Boolean": bools}[v.type]
+            target[0].append(v.vr)
+            target[1].append(x)
+        try:
+            if reals[0]:
+                self.fmu.setReal(*reals)
+            if ints[0]:
+                self.fmu.setInteger(*ints)
+            if bools[0]:
+                self.fmu.setBoolean(*bools)
+        except FMICallException as e:
+            raise SimulationError(f"setting {dict(values)} failed: {e}", self.messages) from None
+
+    def get(self, names: Iterable[str]) -> dict[str, float]:
+        out = {}
+        for n in names:
+            v = self.model.var(n)
+            if v.type == "Real":
+                out[n] = self.fmu.getReal([v.vr])[0]
+            elif v.type == "Boolean":
+                out[n] = bool(self.fmu.getBoolean([v.vr])[0])
+            else:
+                out[n] = self.fmu.getInteger([v.vr])[0]
+        return out
+
+    def start(
+        self,
+        parameters: Mapping[str, object] | None = None,
+        start_time: float = 0.0,
+        stop_time: float | None = None,
+        tolerance: float | None = None,
+    ) -> None:
+        """Reset (unless fresh), set ``parameters``, set up the experiment and initialize."""
+        if not self._fresh:
+            self.fmu.reset()
+        self._fresh = False
+        self.messages = []
+        try:
+            if parameters:
+                self.set(parameters)
+            self.fmu.setupExperiment(tolerance=tolerance, startTime=start_time, stopTime=stop_time)
+            self.fmu.enterInitializationMode()
+            self.fmu.exitInitializationMode()
+        except FMICallException as e:
+            raise SimulationError(f"initialization of {self.model.model_name} failed: {e}", self.messages) from None
+        self.time = start_time
+
+    def recorder(self, names: Sequence[str]) -> Recorder:
+        return Recorder(self, names)
+
+    def step(self, t: float, h: float) -> None:
+        try:
+            self.fmu.fmi2DoStep(self.fmu.component, t, h, fmi2True)
+        except FMICallException as e:
+            raise SimulationError(f"doStep at t = {t:.6g} s, h = {h:.3g} s failed: {e}", self.messages) from None
+        self.time = t + h
+
+    def run(self, t_end: float, h: float, names: Sequence[str], t0: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Step with a fixed communication step from the current time to ``t_end``.
+
+        Returns (t, Y) with Y[k, j] the output ``names[j]`` at t[k]; the first row is the state at
+        the start. Times are t0 + k h (integer count, no drift).
+        """
+        t0 = self.time if t0 is None else t0
+        n = int(round((t_end - t0) / h))
+        rec = self.recorder(names)
+        Y = np.empty((n + 1, len(names)))
+        Y[0] = rec.read()
+        for k in range(n):
+            self.step(t0 + k * h, h)
+            Y[k + 1] = rec.read()
+        self.time = t0 + n * h
+        return t0 + h * np.arange(n + 1), Y
+
+    def free(self) -> None:
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+
+
+_INSTANCES: dict[tuple[Path, str], Instance] = {}
+
+
+def instance(path: str | os.PathLike, name: str = "repro") -> Instance:
+    """The process-wide reusable :class:`Instance` of the FMU at ``path`` (one per worker)."""
+    key = (Path(path).resolve(), name)
+    inst = _INSTANCES.get(key)
+    if inst is None:
+        inst = Instance(load(path), name)
+        _INSTANCES[key] = inst
+    return inst
+
+
+@dataclass
+class RunRecord:
+    """Raw time histories of one run plus what the FMU logged."""
+
+    t: np.ndarray
+    data: dict[str, np.ndarray]
+    messages: list[str] = field(default_factory=list)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.data[name]
