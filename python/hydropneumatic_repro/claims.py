@@ -1,0 +1,482 @@
+"""The thesis's Chapter 5 claims (THESIS-CLAIMS.md) as checks on measured data, with verdicts.
+
+Each ``C5_x`` function takes the experiment data it needs and returns one :class:`Verdict` per
+reading (the shock claims: base down, the thesis's convention, and base up; N9). A verdict holds
+the numbers it was decided on. The words of the prose are given fixed meanings, used the same way
+in every claim:
+
+* "virtually / almost identical"  relative difference < 2 %
+* "quite similar", "unaffected", "equal"   relative difference < 5 %
+* "slightly" (higher, lower, increases)  in that direction by less than 10 %
+* "considerably / significantly / sharply"  by more than 10 %
+* "near 0.9 Hz"  within 0.1 Hz
+
+Relative differences are taken against the reference named in the claim (the comparator, the
+incompressible model, the nominal parameter).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+
+from .isolator import resonance
+
+IDENTICAL = 0.02
+SIMILAR = 0.05
+SLIGHT = 0.10
+CONSIDERABLE = 0.10
+NEAR_HZ = 0.10
+
+CLAIMS: dict[str, str] = {
+    "C5.1": "Rounded step: the hydropneumatic (HP) isolator has a lower peak SDR than the linear-spring comparator.",
+    "C5.2": "Rounded step: the HP isolator settles faster than the comparator.",
+    "C5.3": "Rounded step: peak SAR of HP and comparator are \"quite similar\".",
+    "C5.4": "Rounded pulse: SDR and SAR of HP and comparator are \"virtually identical\".",
+    "C5.5": "Step: compressible (beta = 1.374e9 Pa) and incompressible models give \"almost identical\" SDR and SAR; the compressible one slightly higher peaks; settling time virtually unchanged.",
+    "C5.6": "Pulse: compressible fluid slightly increases the displacement response and lowers the peak SAR.",
+    "C5.7": "Steady-state response is asymmetric: the compression-mode amplitude is lower than the expansion-mode amplitude.",
+    "C5.8": "DTR resonant peak near 0.9 Hz in compression and near 1.0 Hz in expansion (compression resonance below expansion resonance).",
+    "C5.9": "Peak DTR in expansion is higher than in compression.",
+    "C5.10": "The comparator's DTR lies between the HP compression and expansion DTR over a wide frequency range and approaches the HP response at high frequency.",
+    "C5.11": "ACTR resonant peak in compression is higher than in expansion; the two converge just above resonance.",
+    "C5.12": "The comparator's ACTR is below the HP ACTR around resonance and equal to it in the isolation range.",
+    "C5.13": "Compressible vs incompressible: DTR unaffected in the resonance region; at high frequency the compressible model's compression DTR increases and its expansion DTR decreases.",
+    "C5.14": "ACTR of compressible and incompressible models almost identical, diverging only at very high frequency.",
+    "C5.15": "Linearized spring force matches the gas spring at small displacement; error grows with amplitude, peak error on the order of 10 %.",
+    "C5.16": "Linearized damping force matches at low velocity; peak error under 10 %.",
+    "C5.17": "Near resonance the linearized DTR follows the nonlinear expansion-mode DTR; at higher frequency it is about the average of compression and expansion.",
+    "C5.18": "The linearized ACTR agrees with the nonlinear ACTR only at higher frequency, not near resonance.",
+    "C5.19": "The ~1 Hz resonance is unaffected by bulk modulus; lower bulk modulus makes the high-frequency compression DTR rise and the expansion DTR fall.",
+    "C5.20": "ACTR is much less sensitive to bulk modulus than DTR.",
+    "C5.21": "Step (0.10 m): peak SDR almost unchanged until beta < 10 % of nominal; peak SAR considerably influenced.",
+    "C5.22": "Pulse (0.10 m): peak SDR decreases slightly with moderate beta reduction; peak SAR decreases considerably; SDR drops significantly below 10 % of nominal.",
+    "C5.23": "Piston area ratio alpha (total gas volume constant): slight effect on expansion DTR above resonance, negligible on compression DTR, ACTR and shock peaks.",
+    "C5.24": "gamma in {1.0, 1.4, 2.0}: resonant frequency and peak DTR increase with gamma; compression DTR decreases slightly in the isolation range; expansion DTR increases over the whole range; peak ACTR increases; high-frequency ACTR unaffected.",
+    "C5.25": "Gas volume 50 %/200 %: larger volume, lower resonant frequency; peak compression DTR decreases when the volume decreases; expansion DTR increases with lower volume; lower volume raises resonant ACTR considerably; at 200 % friction lock-up makes ACTR rise sharply at low frequency; shock peaks almost unaffected.",
+    "C5.26": "Precharge 50 %/200 %: higher precharge, lower resonant frequency and lower peak expansion DTR; compression peak DTR increases very slightly; resonant ACTR increases as precharge decreases; at 200 % friction lock-up at low frequency; shock peaks not significantly affected.",
+}
+
+REPRODUCED = "reproduced"
+PARTLY = "partly reproduced"
+NOT = "not reproduced"
+
+
+@dataclass
+class Verdict:
+    claim: str
+    reading: str
+    status: str
+    detail: str
+    numbers: dict[str, float] = field(default_factory=dict)
+    parts: dict[str, bool] = field(default_factory=dict)
+
+    @property
+    def reproduced(self) -> bool:
+        return self.status == REPRODUCED
+
+
+def _verdict(claim: str, reading: str, parts: Mapping[str, bool], numbers: Mapping[str, float], detail: str) -> Verdict:
+    ok = [bool(v) for v in parts.values()]
+    status = REPRODUCED if all(ok) else (PARTLY if any(ok) else NOT)
+    return Verdict(claim, reading, status, detail, {k: float(v) for k, v in numbers.items()}, {k: bool(v) for k, v in parts.items()})
+
+
+def rel(a: float, b: float) -> float:
+    """|a - b| / |b|."""
+    return abs(a - b) / abs(b)
+
+
+def at(df: pd.DataFrame, column: str, f: float) -> float:
+    """``column`` of a sweep at frequency ``f`` (linear interpolation in log f)."""
+    return float(np.interp(math.log(f), np.log(df["f"].to_numpy()), df[column].to_numpy()))
+
+
+def band(df: pd.DataFrame, lo: float, hi: float = math.inf) -> pd.DataFrame:
+    return df[(df["f"] >= lo - 1e-9) & (df["f"] <= hi + 1e-9)]
+
+
+READING = {"down": "base down (thesis convention, N9)", "up": "base up (N9)"}
+F_HIGH = 10.0
+"""'High frequency' of the sweeps: their top end, Hz."""
+
+
+# ---- shock (Ch. 5.2) ---------------------------------------------------------------------------
+def C5_1(shocks, direction="down") -> Verdict:
+    hp, lin = shocks[("step", direction, "HP")].peak_SDR, shocks[("step", direction, "linear")].peak_SDR
+    return _verdict("C5.1", READING[direction], {"HP SDR < comparator SDR": hp < lin}, {"peak_SDR_HP": hp, "peak_SDR_linear": lin},
+                    f"peak SDR: HP {hp:.4f}, comparator {lin:.4f} ({(hp - lin) / lin:+.2%})")
+
+
+def C5_2(shocks, direction="down") -> Verdict:
+    hp, lin = shocks[("step", direction, "HP")].settling_time, shocks[("step", direction, "linear")].settling_time
+    return _verdict("C5.2", READING[direction], {"HP settles first": hp < lin}, {"settling_HP": hp, "settling_linear": lin},
+                    f"settling time (5 % of |Z|): HP {hp:.3f} s, comparator {lin:.3f} s")
+
+
+def C5_3(shocks, direction="down") -> Verdict:
+    hp, lin = shocks[("step", direction, "HP")].peak_SAR, shocks[("step", direction, "linear")].peak_SAR
+    d = rel(hp, lin)
+    return _verdict("C5.3", READING[direction], {"peak SAR within 5 %": d < SIMILAR}, {"peak_SAR_HP": hp, "peak_SAR_linear": lin, "rel_diff": d},
+                    f"peak SAR: HP {hp:.3f}, comparator {lin:.3f} (difference {d:.2%})")
+
+
+def C5_4(shocks, direction="down") -> Verdict:
+    h, l = shocks[("pulse", direction, "HP")], shocks[("pulse", direction, "linear")]
+    dz, da = rel(h.peak_SDR, l.peak_SDR), rel(h.peak_SAR, l.peak_SAR)
+    # the whole SDR history, not only its peak: largest difference relative to the peak
+    n = min(len(h.SDR), len(l.SDR))
+    dzt = float(np.max(np.abs(h.SDR[:n] - l.SDR[:n])) / l.peak_SDR)
+    return _verdict(
+        "C5.4", READING[direction], {"peak SDR within 2 %": dz < IDENTICAL, "peak SAR within 2 %": da < IDENTICAL},
+        {"peak_SDR_HP": h.peak_SDR, "peak_SDR_linear": l.peak_SDR, "peak_SAR_HP": h.peak_SAR, "peak_SAR_linear": l.peak_SAR, "SDR_history_max_diff": dzt},
+        f"pulse peak SDR {h.peak_SDR:.4f} vs {l.peak_SDR:.4f} ({dz:.2%}), peak SAR {h.peak_SAR:.2f} vs {l.peak_SAR:.2f} ({da:.2%}); largest SDR difference over the run {dzt:.1%} of the peak",
+    )
+
+
+def C5_5(shocks, direction="down") -> Verdict:
+    c, i = shocks[("step", direction, "compressible")], shocks[("step", direction, "HP")]
+    dz, da = (c.peak_SDR - i.peak_SDR) / i.peak_SDR, (c.peak_SAR - i.peak_SAR) / i.peak_SAR
+    dt = rel(c.settling_time, i.settling_time)
+    parts = {
+        "SDR almost identical": abs(dz) < IDENTICAL,
+        "SAR almost identical": abs(da) < IDENTICAL,
+        "compressible SDR slightly higher": 0 < dz < SLIGHT,
+        "compressible SAR slightly higher": 0 < da < SLIGHT,
+        "settling virtually unchanged": dt < IDENTICAL,
+    }
+    return _verdict("C5.5", READING[direction], parts,
+                    {"peak_SDR_comp": c.peak_SDR, "peak_SDR_inc": i.peak_SDR, "peak_SAR_comp": c.peak_SAR, "peak_SAR_inc": i.peak_SAR, "settling_comp": c.settling_time, "settling_inc": i.settling_time},
+                    f"step, compressible vs incompressible: peak SDR {c.peak_SDR:.4f} vs {i.peak_SDR:.4f} ({dz:+.2%}), peak SAR {c.peak_SAR:.3f} vs {i.peak_SAR:.3f} ({da:+.2%}), settling {c.settling_time:.3f} vs {i.settling_time:.3f} s")
+
+
+def C5_6(shocks, direction="down") -> Verdict:
+    c, i = shocks[("pulse", direction, "compressible")], shocks[("pulse", direction, "HP")]
+    dz, da = (c.peak_SDR - i.peak_SDR) / i.peak_SDR, (c.peak_SAR - i.peak_SAR) / i.peak_SAR
+    parts = {"compressible SDR slightly higher": 0 < dz < SLIGHT, "compressible SAR lower": da < 0}
+    return _verdict("C5.6", READING[direction], parts,
+                    {"peak_SDR_comp": c.peak_SDR, "peak_SDR_inc": i.peak_SDR, "peak_SAR_comp": c.peak_SAR, "peak_SAR_inc": i.peak_SAR},
+                    f"pulse, compressible vs incompressible: peak SDR {c.peak_SDR:.4f} vs {i.peak_SDR:.4f} ({dz:+.2%}), peak SAR {c.peak_SAR:.2f} vs {i.peak_SAR:.2f} ({da:+.2%})")
+
+
+# ---- frequency response (Ch. 5.3) --------------------------------------------------------------
+def _res(df, col):
+    return resonance(df, col)
+
+
+def C5_7(hp: pd.DataFrame) -> Verdict:
+    f_c, _ = _res(hp, "DTR_compression")
+    above = band(hp, f_c)
+    frac_above = float(np.mean(above["DTR_compression"] < above["DTR_expansion"]))
+    frac_all = float(np.mean(hp["DTR_compression"] < hp["DTR_expansion"]))
+    below = band(hp, 0.0, f_c * 0.999)
+    worst_below = float((below["DTR_compression"] - below["DTR_expansion"]).max()) if len(below) else float("nan")
+    parts = {"compression < expansion at and above resonance": frac_above == 1.0, "compression < expansion over the whole band": frac_all == 1.0}
+    return _verdict("C5.7", "Z = 0.05 m", parts,
+                    {"fraction_above_resonance": frac_above, "fraction_all": frac_all, "DTR_c_1Hz": at(hp, "DTR_compression", 1.0), "DTR_e_1Hz": at(hp, "DTR_expansion", 1.0), "max_excess_below": worst_below},
+                    f"DTR_c < DTR_e at {frac_above:.0%} of the grid from the compression resonance ({f_c:.3f} Hz) up, {frac_all:.0%} of the whole grid; at 1 Hz {at(hp, 'DTR_compression', 1.0):.3f} vs {at(hp, 'DTR_expansion', 1.0):.3f}; below resonance compression exceeds expansion by up to {worst_below:.3f}")
+
+
+def C5_8(hp: pd.DataFrame) -> Verdict:
+    f_c, _ = _res(hp, "DTR_compression")
+    f_e, _ = _res(hp, "DTR_expansion")
+    parts = {"compression peak near 0.9 Hz": abs(f_c - 0.9) <= NEAR_HZ, "expansion peak near 1.0 Hz": abs(f_e - 1.0) <= NEAR_HZ, "compression below expansion": f_c < f_e}
+    return _verdict("C5.8", "Z = 0.05 m", parts, {"f_res_compression": f_c, "f_res_expansion": f_e},
+                    f"DTR resonance: compression {f_c:.3f} Hz, expansion {f_e:.3f} Hz")
+
+
+def C5_9(hp: pd.DataFrame) -> Verdict:
+    _, pc = _res(hp, "DTR_compression")
+    _, pe = _res(hp, "DTR_expansion")
+    return _verdict("C5.9", "Z = 0.05 m", {"expansion peak higher": pe > pc}, {"peak_DTR_compression": pc, "peak_DTR_expansion": pe},
+                    f"peak DTR: expansion {pe:.3f}, compression {pc:.3f}")
+
+
+def C5_10(hp: pd.DataFrame, lin: pd.DataFrame) -> Verdict:
+    f = hp["f"].to_numpy()
+    lo = np.minimum(hp["DTR_compression"], hp["DTR_expansion"]).to_numpy()
+    hi = np.maximum(hp["DTR_compression"], hp["DTR_expansion"]).to_numpy()
+    l = lin["DTR_expansion"].to_numpy()
+    between = (l >= lo) & (l <= hi)
+    sel = f >= 0.3  # below, friction locks both to the base (DTR = 1)
+    frac = float(np.mean(between[sel]))
+    f_between = f[sel][between[sel]]
+    gap = lambda fr: max(abs(at(lin, "DTR_expansion", fr) - at(hp, "DTR_compression", fr)), abs(at(lin, "DTR_expansion", fr) - at(hp, "DTR_expansion", fr))) / at(lin, "DTR_expansion", fr)
+    f_r, _ = _res(lin, "DTR_expansion")
+    g_res, g_high = gap(f_r), gap(F_HIGH)
+    parts = {"between over a wide range (>= 70 % of 0.3-10 Hz)": frac >= 0.7, "approaches HP at high frequency (gap at 10 Hz < gap at resonance)": g_high < g_res}
+    return _verdict("C5.10", "Z = 0.05 m", parts,
+                    {"fraction_between": frac, "f_between_min": float(f_between.min()) if len(f_between) else float("nan"), "gap_resonance": g_res, "gap_10Hz": g_high},
+                    f"comparator DTR lies between HP compression and expansion at {frac:.0%} of the 0.3-10 Hz grid (from {f_between.min() if len(f_between) else float('nan'):.2f} Hz); largest relative gap to the HP curves {g_res:.1%} at its resonance, {g_high:.1%} at 10 Hz")
+
+
+def C5_11(hp: pd.DataFrame) -> Verdict:
+    f_c, pc = _res(hp, "ACTR_compression")
+    f_e, pe = _res(hp, "ACTR_expansion")
+    f_r = max(f_c, f_e)
+    above = band(hp, f_r)
+    d = (above["ACTR_compression"] - above["ACTR_expansion"]).abs() / above["ACTR_expansion"]
+    conv = above["f"][d < SIMILAR]
+    f_conv = float(conv.min()) if len(conv) else float("nan")
+    parts = {"compression peak higher": pc > pe, "converge (< 5 %) below 2 x resonance": bool(len(conv)) and f_conv <= 2 * f_r}
+    return _verdict("C5.11", "Z = 0.05 m", parts, {"peak_ACTR_compression": pc, "peak_ACTR_expansion": pe, "f_peak_c": f_c, "f_peak_e": f_e, "f_converge": f_conv},
+                    f"peak ACTR compression {pc:.3f} ({f_c:.2f} Hz), expansion {pe:.3f} ({f_e:.2f} Hz); within 5 % of each other from {f_conv:.2f} Hz")
+
+
+def C5_12(hp: pd.DataFrame, lin: pd.DataFrame) -> Verdict:
+    f_r, pl = _res(lin, "ACTR_expansion")
+    _, pc = _res(hp, "ACTR_compression")
+    _, pe = _res(hp, "ACTR_expansion")
+    iso = band(hp, 3.0)
+    li = band(lin, 3.0)
+    d = float(np.max(np.abs(li["ACTR_expansion"].to_numpy() - 0.5 * (iso["ACTR_compression"].to_numpy() + iso["ACTR_expansion"].to_numpy())) / li["ACTR_expansion"].to_numpy()))
+    parts = {"comparator peak below HP compression peak": pl < pc, "comparator peak below HP expansion peak": pl < pe, "equal in the isolation range (>= 3 Hz, < 5 %)": d < SIMILAR}
+    return _verdict("C5.12", "Z = 0.05 m", parts, {"peak_ACTR_linear": pl, "peak_ACTR_c": pc, "peak_ACTR_e": pe, "isolation_max_diff": d},
+                    f"peak ACTR: comparator {pl:.3f}, HP compression {pc:.3f}, HP expansion {pe:.3f}; from 3 Hz the comparator is within {d:.1%} of the HP mean")
+
+
+def C5_13(comp: pd.DataFrame, inc: pd.DataFrame) -> Verdict:
+    rc = max(rel(at(comp, c, f), at(inc, c, f)) for c in ("DTR_compression", "DTR_expansion") for f in (0.8, 0.9, 1.0, 1.1, 1.2))
+    dc = at(comp, "DTR_compression", F_HIGH) - at(inc, "DTR_compression", F_HIGH)
+    de = at(comp, "DTR_expansion", F_HIGH) - at(inc, "DTR_expansion", F_HIGH)
+    parts = {"resonance region unaffected (< 5 %)": rc < SIMILAR, "compression DTR higher at 10 Hz": dc > 0, "expansion DTR lower at 10 Hz": de < 0}
+    return _verdict("C5.13", "beta = 1.374e9 Pa", parts, {"max_rel_diff_resonance": rc, "dDTR_c_10Hz": dc, "dDTR_e_10Hz": de},
+                    f"resonance region (0.8-1.2 Hz) differs by at most {rc:.2%}; at 10 Hz compressible minus incompressible: DTR_c {dc:+.4f}, DTR_e {de:+.4f}")
+
+
+def C5_14(comp: pd.DataFrame, inc: pd.DataFrame) -> Verdict:
+    cols = ("ACTR_compression", "ACTR_expansion")
+    low = band(inc, 0.3, 5.0)["f"]
+    d_low = max(rel(at(comp, c, f), at(inc, c, f)) for c in cols for f in low)
+    d_high = max(rel(at(comp, c, F_HIGH), at(inc, c, F_HIGH)) for c in cols)
+    parts = {"almost identical up to 5 Hz (< 2 %)": d_low < IDENTICAL, "diverging at the top of the band (more than below)": d_high > d_low}
+    return _verdict("C5.14", "beta = 1.374e9 Pa", parts, {"max_rel_diff_to_5Hz": d_low, "rel_diff_10Hz": d_high},
+                    f"ACTR compressible vs incompressible: at most {d_low:.2%} apart from 0.3 to 5 Hz, {d_high:.2%} at 10 Hz")
+
+
+# ---- equivalent linearization (Ch. 5.3.1) ------------------------------------------------------
+def C5_15(linz, lin_sweep: pd.DataFrame) -> Verdict:
+    f_r = float(lin_sweep.loc[lin_sweep["DTR"].idxmax(), "f"])
+    lp = linz.point(f_r)
+    amps = np.array([0.005, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06])
+    comp_err, full_err = [], []
+    for z in amps:
+        _, Fn, Fl = linz.spring_forces(z)
+        comp_err.append(linz.end_error(Fn, Fl)[1])
+        full_err.append(linz.peak_error(Fn, Fl))
+    s, Fn, Fl = linz.spring_forces(lp.Z_rel)
+    e_comp, e_full = linz.end_error(Fn, Fl)[1], linz.peak_error(Fn, Fl)
+    grows = bool(np.all(np.diff(comp_err) > 0))
+    parts = {"small error at small displacement (< 1 % at 5 mm)": comp_err[0] < 0.01, "error grows with amplitude": grows, "peak error ~10 % (5-20 %) at the resonance amplitude, compression side": 0.05 <= e_comp <= 0.20, "peak error ~10 % (5-20 %) over the full stroke": 0.05 <= e_full <= 0.20}
+    return _verdict("C5.15", f"operating point: linearized resonance {f_r:.2f} Hz, |z_p - z_o| = {lp.Z_rel * 1000:.1f} mm", parts,
+                    {"f_operating": f_r, "Z_rel": lp.Z_rel, "K_eq": lp.K_eq, "err_5mm": comp_err[0], "err_compression": e_comp, "err_full_stroke": e_full},
+                    f"K_eq = {lp.K_eq:.0f} N/m (K_lin 31331); error at 5 mm compression {comp_err[0]:.2%}, at the operating amplitude {e_comp:.1%} (compression end), {e_full:.1%} over the whole stroke (the soft expansion side)")
+
+
+def C5_16(linz, lin_sweep: pd.DataFrame) -> Verdict:
+    f_r = float(lin_sweep.loc[lin_sweep["DTR"].idxmax(), "f"])
+    lp = linz.point(f_r)
+    v, Fn, Fl = linz.damper_forces(f_r, lp.Z_rel)
+    e_end = linz.end_error(Fn, Fl)[1]
+    e_peak = linz.peak_error(Fn, Fl)
+    k = np.abs(v) <= 0.25 * np.max(v)
+    e_low = float(np.max(np.abs(Fl[k] - Fn[k])) / np.max(np.abs(Fn)))
+    parts = {"good at low velocity (error < 10 % of peak force below 1/4 of peak velocity)": e_low < 0.10, "peak error under 10 %": e_peak < 0.10}
+    return _verdict("C5.16", f"operating point {f_r:.2f} Hz, peak relative velocity {np.max(v):.3f} m/s", parts,
+                    {"C_eq": lp.C_eq, "err_low_velocity": e_low, "err_peak_velocity": e_end, "err_peak": e_peak},
+                    f"C_eq = {lp.C_eq:.0f} N s/m; error at peak velocity {e_end:.1%}, largest error over the range {e_peak:.1%} of the peak force, below 1/4 peak velocity {e_low:.1%}; with 8/(3 pi) the quadratic term alone gives 15.1 % at peak velocity")
+
+
+def C5_17(hp: pd.DataFrame, lin_sweep: pd.DataFrame) -> Verdict:
+    f_e, _ = _res(hp, "DTR_expansion")
+    L = lambda f: at(lin_sweep, "DTR", f)
+    de = rel(L(f_e), at(hp, "DTR_expansion", f_e))
+    dc = rel(L(f_e), at(hp, "DTR_compression", f_e))
+    hi = [f for f in hp["f"] if f >= 3.0]
+    davg = max(rel(L(f), 0.5 * (at(hp, "DTR_compression", f) + at(hp, "DTR_expansion", f))) for f in hi)
+    parts = {"at resonance closer to expansion than to compression": de < dc, "at resonance within 5 % of expansion": de < SIMILAR, "from 3 Hz within 5 % of the mean of compression and expansion": davg < SIMILAR}
+    return _verdict("C5.17", "Z = 0.05 m", parts, {"lin_at_res": L(f_e), "rel_to_expansion": de, "rel_to_compression": dc, "max_rel_to_average_3_10Hz": davg},
+                    f"at the expansion resonance ({f_e:.2f} Hz) linearized DTR {L(f_e):.3f}: {de:.1%} from expansion, {dc:.1%} from compression; 3-10 Hz: at most {davg:.1%} from their mean")
+
+
+def C5_18(hp: pd.DataFrame, lin_sweep: pd.DataFrame) -> Verdict:
+    f_r, _ = _res(hp, "ACTR_compression")
+    L = lambda f: at(lin_sweep, "ACTR", f)
+    d = lambda f: min(rel(L(f), at(hp, "ACTR_compression", f)), rel(L(f), at(hp, "ACTR_expansion", f)))
+    d_res, d_high = d(f_r), d(F_HIGH)
+    parts = {"disagrees near resonance (> 5 % from both modes)": d_res > SIMILAR, "agrees at high frequency (< 5 % at 10 Hz)": d_high < SIMILAR}
+    return _verdict("C5.18", "Z = 0.05 m", parts, {"rel_diff_resonance": d_res, "rel_diff_10Hz": d_high, "lin_ACTR_10Hz": L(F_HIGH), "ACTR_c_10Hz": at(hp, "ACTR_compression", F_HIGH), "ACTR_e_10Hz": at(hp, "ACTR_expansion", F_HIGH)},
+                    f"linearized ACTR vs nearest nonlinear mode: {d_res:.1%} at resonance ({f_r:.2f} Hz), {d_high:.1%} at 10 Hz (linearized {L(F_HIGH):.3f}, nonlinear {at(hp, 'ACTR_compression', F_HIGH):.3f}/{at(hp, 'ACTR_expansion', F_HIGH):.3f})")
+
+
+# ---- parametric sensitivity (Ch. 5.4) ----------------------------------------------------------
+def C5_19(sw: Mapping[str, pd.DataFrame]) -> Verdict:
+    order = ["compressible", "beta_0.1", "beta_0.01"]  # decreasing beta
+    fr = [_res(sw[k], "DTR_expansion")[0] for k in order]
+    pk = [_res(sw[k], "DTR_expansion")[1] for k in order]
+    hc = [at(sw[k], "DTR_compression", F_HIGH) for k in order]
+    he = [at(sw[k], "DTR_expansion", F_HIGH) for k in order]
+    parts = {
+        "resonance frequency unaffected (within 0.05 Hz)": max(fr) - min(fr) <= 0.05,
+        "high-frequency compression DTR rises as beta falls": bool(np.all(np.diff(hc) > 0)),
+        "high-frequency expansion DTR falls as beta falls": bool(np.all(np.diff(he) < 0)),
+    }
+    nums = {f"f_res_{k}": v for k, v in zip(order, fr)} | {f"peak_{k}": v for k, v in zip(order, pk)} | {f"DTR_c_10Hz_{k}": v for k, v in zip(order, hc)} | {f"DTR_e_10Hz_{k}": v for k, v in zip(order, he)}
+    return _verdict("C5.19", "beta/beta_0 = 1, 0.1, 0.01", parts, nums,
+                    "expansion resonance " + ", ".join(f"{x:.3f}" for x in fr) + " Hz; DTR at 10 Hz compression " + ", ".join(f"{x:.3f}" for x in hc) + ", expansion " + ", ".join(f"{x:.3f}" for x in he) + " (beta = 100 %, 10 %, 1 %)")
+
+
+def C5_20(sw: Mapping[str, pd.DataFrame]) -> Verdict:
+    ref, low = sw["compressible"], sw["beta_0.01"]
+    dd = max(float(np.max(np.abs(low[c].to_numpy() - ref[c].to_numpy()) / ref[c].to_numpy())) for c in ("DTR_compression", "DTR_expansion"))
+    da = max(float(np.max(np.abs(low[c].to_numpy() - ref[c].to_numpy()) / ref[c].to_numpy())) for c in ("ACTR_compression", "ACTR_expansion"))
+    return _verdict("C5.20", "beta 100 % vs 1 %", {"ACTR changes less than DTR": da < dd}, {"max_rel_change_DTR": dd, "max_rel_change_ACTR": da},
+                    f"largest relative change over the band from beta_0 to 1 % beta_0: DTR {dd:.1%}, ACTR {da:.1%}")
+
+
+def _spectrum(df: pd.DataFrame, kind: str, direction: str) -> pd.DataFrame:
+    return df[(df["kind"] == kind) & (df["direction"] == direction)].sort_values("beta_ratio", ascending=False)
+
+
+def C5_21(beta: pd.DataFrame, direction="down") -> Verdict:
+    s = _spectrum(beta, "step", direction)
+    nom = s[s["beta_ratio"] == 1.0].iloc[0]
+    mod = s[(s["beta_ratio"] >= 0.1) & np.isfinite(s["beta_ratio"])]
+    d_sdr = float(np.max(np.abs(mod["peak_SDR"] - nom["peak_SDR"]) / nom["peak_SDR"]))
+    d_sar = float(np.max(np.abs(s[np.isfinite(s["beta_ratio"])]["peak_SAR"] - nom["peak_SAR"]) / nom["peak_SAR"]))
+    parts = {"SDR almost unchanged down to 10 % (< 2 %)": d_sdr < IDENTICAL, "SAR considerably influenced (> 10 % over the range)": d_sar > CONSIDERABLE}
+    nums = {f"SDR_{r:g}": v for r, v in zip(s["beta_ratio"], s["peak_SDR"])} | {f"SAR_{r:g}": v for r, v in zip(s["beta_ratio"], s["peak_SAR"])}
+    return _verdict("C5.21", READING[direction], parts, nums | {"max_SDR_change_to_10pc": d_sdr, "max_SAR_change": d_sar},
+                    f"step 0.10 m: peak SDR changes by at most {d_sdr:.2%} for beta >= 10 % beta_0; peak SAR by up to {d_sar:.1%} over 1-100 %")
+
+
+def C5_22(beta: pd.DataFrame, direction="down") -> Verdict:
+    s = _spectrum(beta, "pulse", direction)
+    g = {r: row for r, row in zip(s["beta_ratio"], s.to_dict("records"))}
+    nom = g[1.0]
+    mod = [g[r] for r in (0.5, 0.2) if r in g]
+    d_sdr_mod = [(m["peak_SDR"] - nom["peak_SDR"]) / nom["peak_SDR"] for m in mod]
+    d_sar_mod = [(m["peak_SAR"] - nom["peak_SAR"]) / nom["peak_SAR"] for m in mod]
+    lows = [g[r] for r in g if r < 0.1]
+    d_sdr_low = min((m["peak_SDR"] - nom["peak_SDR"]) / nom["peak_SDR"] for m in lows)
+    parts = {
+        "SDR decreases slightly with moderate reduction (0 to -10 % at 50 %, 20 %)": all(-SLIGHT < d < 0 for d in d_sdr_mod),
+        "SAR decreases considerably with moderate reduction (< -10 %)": all(d < -CONSIDERABLE for d in d_sar_mod),
+        "SDR drops significantly below 10 % (< -10 %)": d_sdr_low < -CONSIDERABLE,
+    }
+    nums = {f"SDR_{r:g}": v for r, v in zip(s["beta_ratio"], s["peak_SDR"])} | {f"SAR_{r:g}": v for r, v in zip(s["beta_ratio"], s["peak_SAR"])}
+    return _verdict("C5.22", READING[direction], parts, nums,
+                    "pulse 0.10 m, change from beta_0: SDR " + ", ".join(f"{d:+.1%}" for d in d_sdr_mod) + " (50 %, 20 %), largest drop below 10 %: " + f"{d_sdr_low:+.1%}; SAR " + ", ".join(f"{d:+.1%}" for d in d_sar_mod))
+
+
+def _shock_change(pshocks: pd.DataFrame, variants, direction: str) -> float:
+    t = pshocks[pshocks["direction"] == direction]
+    worst = 0.0
+    for kind in ("step", "pulse"):
+        tk = t[t["kind"] == kind].set_index("variant")
+        for col in ("peak_SDR", "peak_SAR"):
+            ref = tk.loc["HP", col]
+            for v in variants:
+                if v != "HP" and v in tk.index:
+                    worst = max(worst, abs(tk.loc[v, col] - ref) / ref)
+    return worst
+
+
+def _max_change(sw, variants, col, fmin=0.0):
+    ref = band(sw["HP"], fmin)
+    return max(float(np.max(np.abs(band(sw[v], fmin)[col].to_numpy() - ref[col].to_numpy()) / ref[col].to_numpy())) for v in variants if v != "HP")
+
+
+def C5_23(sw, pshocks, direction="down") -> Verdict:
+    vs = ["alpha_0.5", "alpha_2"]
+    f_r, _ = _res(sw["HP"], "DTR_expansion")
+    de = _max_change(sw, vs, "DTR_expansion", f_r)
+    dc = _max_change(sw, vs, "DTR_compression")
+    da = max(_max_change(sw, vs, "ACTR_compression"), _max_change(sw, vs, "ACTR_expansion"))
+    ds = _shock_change(pshocks, vs, direction)
+    parts = {"slight effect on expansion DTR above resonance (0.5-10 %)": 0.005 <= de < SLIGHT, "negligible on compression DTR (< 2 %)": dc < IDENTICAL, "negligible on ACTR (< 2 %)": da < IDENTICAL, "negligible on shock peaks (< 2 %)": ds < IDENTICAL}
+    return _verdict("C5.23", READING[direction] + " for the shock peaks", parts, {"DTR_e_above_res": de, "DTR_c": dc, "ACTR": da, "shock_peaks": ds},
+                    f"alpha 0.5 / 2 vs 1: largest change of expansion DTR above resonance {de:.2%}, compression DTR {dc:.2%}, ACTR {da:.2%}, shock peaks {ds:.2%}")
+
+
+def _study_numbers(sw, vs):
+    out = {}
+    for v in vs:
+        fe, pe = _res(sw[v], "DTR_expansion")
+        fc, pc = _res(sw[v], "DTR_compression")
+        _, ac = _res(sw[v], "ACTR_compression")
+        _, ae = _res(sw[v], "ACTR_expansion")
+        out[v] = dict(f_e=fe, f_c=fc, DTR_e=pe, DTR_c=pc, ACTR_c=ac, ACTR_e=ae)
+    return out
+
+
+def _flat(nums):
+    return {f"{v}.{k}": x for v, d in nums.items() for k, x in d.items()}
+
+
+def C5_24(sw) -> Verdict:
+    vs = ["gamma_1.0", "HP", "gamma_2.0"]
+    n = _study_numbers(sw, vs)
+    inc = lambda key: n[vs[0]][key] < n[vs[1]][key] < n[vs[2]][key]
+    iso = [f for f in sw["HP"]["f"] if f >= 3.0]
+    c_iso = [[at(sw[v], "DTR_compression", f) for v in vs] for f in iso]
+    c_dec = all(a > b > c for a, b, c in c_iso)
+    c_slight = max(abs(a - c) / b for a, b, c in c_iso) < 2 * SLIGHT
+    e_all = all(at(sw[vs[0]], "DTR_expansion", f) < at(sw[vs[1]], "DTR_expansion", f) < at(sw[vs[2]], "DTR_expansion", f) for f in band(sw["HP"], 0.3)["f"])
+    hf = max(rel(at(sw[v], c, F_HIGH), at(sw["HP"], c, F_HIGH)) for v in vs for c in ("ACTR_compression", "ACTR_expansion"))
+    parts = {
+        "resonant frequency increases with gamma": inc("f_e") and inc("f_c"),
+        "peak DTR increases with gamma": inc("DTR_e") and inc("DTR_c"),
+        "compression DTR decreases slightly in the isolation range": c_dec and c_slight,
+        "expansion DTR increases over the whole range (from 0.3 Hz)": e_all,
+        "peak ACTR increases": inc("ACTR_c") and inc("ACTR_e"),
+        "high-frequency ACTR unaffected (< 5 % at 10 Hz)": hf < SIMILAR,
+    }
+    return _verdict("C5.24", "gamma = 1.0, 1.4, 2.0", parts, _flat(n) | {"ACTR_10Hz_max_change": hf},
+                    "gamma 1.0 / 1.4 / 2.0: expansion resonance " + " / ".join(f"{n[v]['f_e']:.3f}" for v in vs) + " Hz, peak DTR_e " + " / ".join(f"{n[v]['DTR_e']:.3f}" for v in vs) + ", peak DTR_c " + " / ".join(f"{n[v]['DTR_c']:.3f}" for v in vs) + ", peak ACTR_c " + " / ".join(f"{n[v]['ACTR_c']:.3f}" for v in vs) + f"; ACTR at 10 Hz within {hf:.1%}")
+
+
+def _lockup(sw, v, ref="HP", fmax=0.3):
+    a = band(sw[v], 0.0, fmax)
+    r = band(sw[ref], 0.0, fmax)
+    return float(np.max(np.maximum(a["ACTR_compression"], a["ACTR_expansion"]))), float(np.max(np.maximum(r["ACTR_compression"], r["ACTR_expansion"])))
+
+
+def C5_25(sw, pshocks, direction="down") -> Verdict:
+    vs = ["V_0.5", "HP", "V_2"]
+    n = _study_numbers(sw, vs)
+    lk, lk_ref = _lockup(sw, "V_2")
+    ds = _shock_change(pshocks, ["V_0.5", "V_2"], direction)
+    e_lower = all(at(sw["V_0.5"], "DTR_expansion", f) > at(sw["HP"], "DTR_expansion", f) for f in band(sw["HP"], 1.5)["f"])
+    parts = {
+        "larger volume, lower resonant frequency": n["V_0.5"]["f_e"] > n["HP"]["f_e"] > n["V_2"]["f_e"],
+        "peak compression DTR decreases with lower volume": n["V_0.5"]["DTR_c"] < n["HP"]["DTR_c"],
+        "expansion DTR higher with lower volume (above 1.5 Hz)": e_lower,
+        "lower volume raises resonant ACTR considerably (> 10 %)": max(n["V_0.5"]["ACTR_c"], n["V_0.5"]["ACTR_e"]) > (1 + CONSIDERABLE) * max(n["HP"]["ACTR_c"], n["HP"]["ACTR_e"]),
+        "200 %: ACTR rises sharply at low frequency (> 10 % above nominal below 0.3 Hz)": lk > (1 + CONSIDERABLE) * lk_ref,
+        "shock peaks almost unaffected (< 5 %)": ds < SIMILAR,
+    }
+    return _verdict("C5.25", READING[direction] + " for the shock peaks", parts, _flat(n) | {"lowfreq_ACTR_V2": lk, "lowfreq_ACTR_nominal": lk_ref, "shock_peaks": ds},
+                    "V_g1 50 / 100 / 200 %: expansion resonance " + " / ".join(f"{n[v]['f_e']:.3f}" for v in vs) + " Hz, peak DTR_c " + " / ".join(f"{n[v]['DTR_c']:.3f}" for v in vs) + ", peak DTR_e " + " / ".join(f"{n[v]['DTR_e']:.3f}" for v in vs) + ", peak ACTR_c " + " / ".join(f"{n[v]['ACTR_c']:.3f}" for v in vs) + f"; max ACTR below 0.3 Hz {lk:.2f} (200 %) vs {lk_ref:.2f}; shock peaks change by up to {ds:.1%}")
+
+
+def C5_26(sw, pshocks, direction="down") -> Verdict:
+    vs = ["P_0.5", "HP", "P_2"]
+    n = _study_numbers(sw, vs)
+    lk, lk_ref = _lockup(sw, "P_2")
+    ds = _shock_change(pshocks, ["P_0.5", "P_2"], direction)
+    dc = (n["P_2"]["DTR_c"] - n["HP"]["DTR_c"]) / n["HP"]["DTR_c"]
+    parts = {
+        "higher precharge, lower resonant frequency": n["P_0.5"]["f_e"] > n["HP"]["f_e"] > n["P_2"]["f_e"],
+        "higher precharge, lower peak expansion DTR": n["P_0.5"]["DTR_e"] > n["HP"]["DTR_e"] > n["P_2"]["DTR_e"],
+        "compression peak DTR increases very slightly (0-5 %)": 0 < dc < SIMILAR,
+        "resonant ACTR increases as precharge decreases": n["P_0.5"]["ACTR_c"] > n["HP"]["ACTR_c"] > n["P_2"]["ACTR_c"],
+        "200 %: lock-up at low frequency (ACTR > 10 % above nominal below 0.3 Hz)": lk > (1 + CONSIDERABLE) * lk_ref,
+        "shock peaks not significantly affected (< 10 %)": ds < CONSIDERABLE,
+    }
+    return _verdict("C5.26", READING[direction] + " for the shock peaks", parts, _flat(n) | {"lowfreq_ACTR_P2": lk, "lowfreq_ACTR_nominal": lk_ref, "shock_peaks": ds, "dDTR_c_P2": dc},
+                    "P_g1 50 / 100 / 200 %: expansion resonance " + " / ".join(f"{n[v]['f_e']:.3f}" for v in vs) + " Hz, peak DTR_e " + " / ".join(f"{n[v]['DTR_e']:.3f}" for v in vs) + ", peak DTR_c " + " / ".join(f"{n[v]['DTR_c']:.3f}" for v in vs) + ", peak ACTR_c " + " / ".join(f"{n[v]['ACTR_c']:.3f}" for v in vs) + f"; max ACTR below 0.3 Hz {lk:.2f} (200 %) vs {lk_ref:.2f}; shock peaks change by up to {ds:.1%}")
