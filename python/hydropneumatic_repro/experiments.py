@@ -25,7 +25,13 @@ HARMONIC_Z = 0.05
 DIRECTIONS = {"down": -1.0, "up": +1.0}
 """Base moving down (the thesis's positive step, N9) or up."""
 
-FULL_GRID = np.unique(np.round(np.concatenate([np.geomspace(0.1, 10.0, 33), np.arange(0.70, 1.501, 0.05)]), 4))
+def _grid() -> np.ndarray:
+    dense = np.round(np.arange(0.70, 1.501, 0.05), 4)
+    coarse = [f for f in np.round(np.geomspace(0.1, 10.0, 33), 4) if np.min(np.abs(dense - f)) > 0.02]
+    return np.unique(np.concatenate([dense, coarse]))
+
+
+FULL_GRID = _grid()
 """Frequency grid of the report's sweeps (Hz): 0.1-10 Hz, denser around the ~1 Hz resonance."""
 
 # parameter variants of Ch. 5.3 and 5.4: name -> (label, spring, fluid, overrides)

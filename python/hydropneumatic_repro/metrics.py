@@ -12,20 +12,24 @@ def _refine(t: np.ndarray, y: np.ndarray, i: int) -> tuple[float, float]:
     """Parabola through samples i-1, i, i+1: (time, value) of the extremum near sample i.
 
     Sampled peaks of a smooth signal are low by about (pi/N)^2/2 with N samples per period; the
-    parabola removes that bias. The vertex is clamped to the neighbouring samples, so a kink (a
-    friction or stop transition) can never produce a value outside what was sampled plus the
-    local curvature.
+    parabola removes that bias. Works on non-uniform abscissae (log-frequency grids). The vertex
+    is clamped to the neighbouring samples, so a kink (a friction or stop transition) cannot move
+    the estimate outside the bracket.
     """
     if i <= 0 or i >= len(y) - 1:
         return float(t[i]), float(y[i])
-    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
-    den = y0 - 2.0 * y1 + y2
+    x0, x1, x2 = float(t[i - 1]), float(t[i]), float(t[i + 1])
+    y0, y1, y2 = float(y[i - 1]), float(y[i]), float(y[i + 1])
+    num = (x1 - x0) ** 2 * (y1 - y2) - (x1 - x2) ** 2 * (y1 - y0)
+    den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0)
     if den == 0.0:
-        return float(t[i]), float(y1)
-    d = 0.5 * (y0 - y2) / den
-    d = min(max(d, -1.0), 1.0)
-    dt = 0.5 * (t[i + 1] - t[i - 1])
-    return float(t[i] + d * dt), float(y1 - 0.25 * (y0 - y2) * d)
+        return x1, y1
+    xv = min(max(x1 - 0.5 * num / den, x0), x2)
+    # value of the Lagrange parabola at the vertex
+    l0 = (xv - x1) * (xv - x2) / ((x0 - x1) * (x0 - x2))
+    l1 = (xv - x0) * (xv - x2) / ((x1 - x0) * (x1 - x2))
+    l2 = (xv - x0) * (xv - x1) / ((x2 - x0) * (x2 - x1))
+    return xv, max(y1, y0 * l0 + y1 * l1 + y2 * l2)
 
 
 def peak_max(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:
