@@ -1,0 +1,98 @@
+"""The reproduction package driving the packaged isolator FMU: against an independent SciPy model,
+instance reuse, parallel sweeps, the result cache and the steady-state criterion."""
+
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "python"))
+
+import numpy as np
+import pytest
+
+from hydropneumatic_repro import fmu as F
+from hydropneumatic_repro import isolator
+from hydropneumatic_repro.parallel import Cache
+from hydropneumatic_repro.reference import ReferenceIsolator
+
+
+@pytest.fixture(scope="module")
+def iso_path():
+    p = isolator.isolator_fmu()
+    if not pathlib.Path(p).is_file():
+        pytest.fail(f"{p} is missing: run `cargo xtask dist` first")
+    return p
+
+
+@pytest.mark.parametrize("spring", ["hydropneumatic", "linear"])
+@pytest.mark.parametrize("kind,Z", [("step", -0.10), ("pulse", 0.10)])
+def test_fmu_shock_matches_the_independent_scipy_model(iso_path, spring, kind, Z):
+    r = isolator.run_shock(kind, Z, spring=spring, t_end=3.0, h=1e-3, fmu=iso_path)
+    z_ref, _, _ = ReferenceIsolator(spring=spring).simulate(kind, Z, r.t)
+    err = np.max(np.abs(r.z_p - z_ref)) / abs(Z)
+    assert err < 1e-3, f"{spring} {kind}: largest |z_p - z_ref| = {err:.2e} |Z|"
+
+
+def test_fmu_harmonic_matches_the_independent_scipy_model(iso_path):
+    res = isolator.run_harmonic(1.0, history=True, max_periods=5, min_periods=5, fmu=iso_path)
+    z_ref, _, a_ref = ReferenceIsolator().simulate("harmonic", 0.05, res.t, f=1.0)
+    assert np.max(np.abs(res.z_p - z_ref)) < 1e-3 * 0.05
+    assert np.max(np.abs(res.a_p - a_ref)) < 1e-3 * np.max(np.abs(a_ref))
+
+
+def test_a_reset_instance_repeats_a_run_bit_for_bit(iso_path):
+    inst = F.Instance(iso_path)
+    runs = []
+    for _ in range(2):
+        inst.start({"excitation.kind": "rounded_step", "excitation.Z": -0.1})
+        runs.append(inst.run(1.0, 1e-3, ["z_p", "a_p"])[1])
+    inst.free()
+    assert np.array_equal(runs[0], runs[1])
+
+
+def test_enumeration_items_are_set_by_name(iso_path):
+    inst = F.Instance(iso_path)
+    inst.start({"spring": "linear", "strut.fluid": "compressible"})
+    got = inst.fmu.getInteger([inst.model.var("spring").vr, inst.model.var("strut.fluid").vr])
+    inst.free()
+    assert got == [2, 2]
+    with pytest.raises(ValueError, match="not one of"):
+        F.load(iso_path).encode("spring", "leaf")
+
+
+def test_harmonic_run_stops_at_the_n10_steady_state(iso_path):
+    r = isolator.run_harmonic(1.0, fmu=iso_path)
+    assert r.converged and r.change < 2e-5
+    assert 3 <= r.periods < 400
+    # one more period changes nothing beyond the criterion
+    longer = isolator.run_harmonic(1.0, min_periods=r.periods + 1, max_periods=r.periods + 1, fmu=iso_path)
+    assert abs(longer.DTR_expansion - r.DTR_expansion) < 2e-5 * max(1, r.DTR_expansion)
+
+
+def test_parallel_sweep_equals_serial_sweep(iso_path):
+    freqs = [0.5, 1.0, 3.0]
+    a = isolator.frequency_sweep(freqs, fmu=iso_path, n_jobs=2, progress=False)
+    b = isolator.frequency_sweep(freqs, fmu=iso_path, n_jobs=1, progress=False)
+    assert list(a["f"]) == freqs
+    np.testing.assert_array_equal(a["DTR_expansion"].to_numpy(), b["DTR_expansion"].to_numpy())
+
+
+def test_cached_sweep_reruns_from_disk(iso_path, tmp_path):
+    freqs = [0.7, 2.0]
+    cache = Cache(tmp_path / "cache")
+    first = isolator.frequency_sweep(freqs, fmu=iso_path, cache=cache, progress=False)
+    assert cache.misses == 2 and cache.hits == 0
+    second = isolator.frequency_sweep(freqs, fmu=iso_path, cache=cache, progress=False)
+    assert cache.hits == 2
+    assert first.equals(second)
+    other = isolator.frequency_sweep(freqs, Z=0.04, fmu=iso_path, cache=cache, progress=False)
+    assert cache.misses == 4  # another scenario is another key
+    assert not np.allclose(other["DTR_expansion"], first["DTR_expansion"])
+
+
+def test_cache_key_names_the_fmu_guid_and_binary(iso_path, tmp_path):
+    m = F.load(iso_path)
+    assert m.cache_key().startswith(m.guid)
+    c = Cache(tmp_path)
+    k1 = c.key(isolator._harmonic_task, m.cache_key(), {"f": 1.0})
+    k2 = c.key(isolator._harmonic_task, m.guid + ":0000", {"f": 1.0})
+    assert k1 != k2
