@@ -139,7 +139,7 @@ def pmap(
             else:
                 results[i] = r
     n = min(n_jobs or n_jobs_default(), len(todo))
-    bar = tqdm(total=len(todo), desc=desc, disable=not progress or not todo, leave=False)
+    bar = tqdm(total=len(todo), desc=desc, disable=not progress or not todo, leave=False, mininterval=2.0)
     try:
         if n <= 1:
             for i in todo:
