@@ -298,9 +298,10 @@ def C5_17(hp: pd.DataFrame, lin_sweep: pd.DataFrame) -> Verdict:
     dc = rel(L(f_e), at(hp, "DTR_compression", f_e))
     hi = [f for f in hp["f"] if f >= 3.0]
     davg = max(rel(L(f), 0.5 * (at(hp, "DTR_compression", f) + at(hp, "DTR_expansion", f))) for f in hi)
+    davg5 = max(rel(L(f), 0.5 * (at(hp, "DTR_compression", f) + at(hp, "DTR_expansion", f))) for f in hi if f >= 5.0)
     parts = {"at resonance closer to expansion than to compression": de < dc, "at resonance within 5 % of expansion": de < SIMILAR, "from 3 Hz within 5 % of the mean of compression and expansion": davg < SIMILAR}
-    return _verdict("C5.17", "Z = 0.05 m", parts, {"lin_at_res": L(f_e), "rel_to_expansion": de, "rel_to_compression": dc, "max_rel_to_average_3_10Hz": davg},
-                    f"at the expansion resonance ({f_e:.2f} Hz) linearized DTR {L(f_e):.3f}: {de:.1%} from expansion, {dc:.1%} from compression; 3-10 Hz: at most {davg:.1%} from their mean")
+    return _verdict("C5.17", "Z = 0.05 m", parts, {"lin_at_res": L(f_e), "rel_to_expansion": de, "rel_to_compression": dc, "max_rel_to_average_3_10Hz": davg, "max_rel_to_average_5_10Hz": davg5},
+                    f"at the expansion resonance ({f_e:.2f} Hz) linearized DTR {L(f_e):.3f}: {de:.1%} from expansion, {dc:.1%} from compression; from their mean at most {davg:.1%} over 3-10 Hz, {davg5:.1%} over 5-10 Hz")
 
 
 def C5_18(hp: pd.DataFrame, lin_sweep: pd.DataFrame) -> Verdict:
