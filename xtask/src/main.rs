@@ -5,6 +5,7 @@
 
 mod dist;
 mod doc;
+mod reproduce;
 mod test;
 
 use clap::{Parser, Subcommand};
@@ -28,6 +29,12 @@ enum Task {
         #[arg(last = true)]
         pytest_args: Vec<String>,
     },
+    /// Build the FMUs, then run every experiment of thesis Chapters 5 and 6 and write
+    /// target/reproduction/index.html (extra arguments go to the report, e.g. `-- --quick`)
+    Reproduce {
+        #[arg(last = true)]
+        report_args: Vec<String>,
+    },
 }
 
 /// Failure of a task, with the message to print.
@@ -38,6 +45,7 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         Task::Dist => dist::run().map(|_| ()),
         Task::Test { pytest_args } => test::run(&pytest_args),
+        Task::Reproduce { report_args } => reproduce::run(&report_args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

@@ -28,7 +28,7 @@ pub fn run(pytest_args: &[String]) -> Result {
 
 /// `.venv` with the pinned requirements; (re)created when missing or when the requirements
 /// changed since it was built (a copy of the installed requirements is kept inside it).
-fn venv() -> Result<PathBuf> {
+pub fn venv() -> Result<PathBuf> {
     let root = root();
     let venv = root.join(".venv");
     let python = venv.join(if cfg!(windows) { "Scripts/python.exe" } else { "bin/python" });
