@@ -1,19 +1,35 @@
 """The thesis's Chapter 6 claims (THESIS-CLAIMS.md) as checks on the vehicle runs, with verdicts.
 
-The qualifiers have the meanings of :mod:`.claims`. Readings: each strut sizing of MODEL-NOTES
-N17 (``equilibrium``, ``thesis_A5``) against the conventional vehicle, and for the frequency
-response each harmonic amplitude of N19 (Y = 0.025 m, 0.05 m). "Settling time" of a bump run: the
-last time the channel exceeds 5 % of its own peak (the vehicle returns to rest on flat ground).
-"Near 0.6 s" means within 0.1 s; "about 2 s" within 0.5 s. C6.6 and C6.7 contradict each other
-for the 0.2032 m bump (slightly lower vs slightly higher peak bounce); both are evaluated as
-written.
+The qualifiers have the fixed meanings of :mod:`.qualifiers`, the same table as Chapter 5.
+Readings: each strut sizing of MODEL-NOTES N17 (``equilibrium``, ``thesis_A5``) against the
+conventional vehicle, and for the frequency response each harmonic amplitude of N19
+(Y = 0.025 m, 0.05 m). "Settling time" of a bump run: the last time the channel exceeds 5 % of
+its own peak (the vehicle returns to rest on flat ground), within the 6 s record. C6.6 and C6.7
+contradict each other for the 0.2032 m bump at 4.17 m/s (the thesis's text on Fig. 6.8 says the
+HP peaks are slightly lower, on Fig. 6.10 slightly higher); both are evaluated as written and at
+most one of the two statements can hold.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .claims import CONSIDERABLE, IDENTICAL, SIMILAR, SLIGHT, Verdict, _verdict, rel
+from .claims import Verdict, _verdict, rel
+from .qualifiers import (
+    CONSIDERABLE,
+    FIRST_PEAK,
+    IDENTICAL,
+    NEAR_S,
+    PEAK_REMOVED,
+    READ_OFF,
+    SETTLE_S,
+    SIMILAR,
+    SLIGHT,
+    STILL_OSCILLATING_S,
+    VEH_ABOVE_HULL,
+    VEH_HULL,
+    VEH_WHEEL,
+)
 
 CLAIMS: dict[str, str] = {
     "C6.1": "HP gives considerably lower hull bounce displacement transmissibility in 1-2 Hz (hull bounce and pitch resonances) and lower above 7.5 Hz.",
@@ -55,9 +71,14 @@ def _band(df, lo, hi):
 
 
 def _peak(df, key, lo, hi):
+    """(frequency, value) of the largest ``key`` in [lo, hi] Hz (a band's peak)."""
     b = _band(df, lo, hi)
     i = b[key].idxmax()
     return float(b.loc[i, "f"]), float(b.loc[i, key])
+
+
+def _unconverged(*dfs) -> int:
+    return int(sum((~df["converged"].astype(bool)).sum() for df in dfs))
 
 
 def _freq_readings(sw, fn):
@@ -65,64 +86,79 @@ def _freq_readings(sw, fn):
     for hp in HP_CONFIGS:
         for Y in sorted({k[1] for k in sw}):
             if (hp, Y) in sw and ("conventional", Y) in sw:
-                out.append(fn(sw[(hp, Y)], sw[("conventional", Y)], f"{SIZING[hp]}, Y = {Y} m"))
+                v = fn(sw[(hp, Y)], sw[("conventional", Y)], f"{SIZING[hp]}, Y = {Y} m")
+                n = _unconverged(sw[(hp, Y)], sw[("conventional", Y)])
+                if n:
+                    v.detail += f" [{n} grid point(s) of the two sweeps without a periodic steady state: the envelope of their last 10 s]"
+                out.append(v)
     return out
 
 
+def _fs(fs):
+    return ", ".join(f"{x:.3g}" for x in fs)
+
+
 def C6_1(h, c, reading):
-    _, ph = _peak(h, "bounce", 1.0, 2.0)
-    _, pc = _peak(c, "bounce", 1.0, 2.0)
-    hi_h, hi_c = _band(h, 7.5, 99)["bounce"].to_numpy(), _band(c, 7.5, 99)["bounce"].to_numpy()
-    parts = {"considerably lower in 1-2 Hz": ph < (1 - CONSIDERABLE) * pc, "lower above 7.5 Hz": bool(np.all(hi_h < hi_c))}
-    return _verdict("C6.1", reading, parts, {"peak_1_2Hz_HP": ph, "peak_1_2Hz_conv": pc, "frac_lower_above_7p5": float(np.mean(hi_h < hi_c))},
-                    f"bounce transmissibility peak in 1-2 Hz: HP {ph:.3f}, conventional {pc:.3f}; HP lower at {np.mean(hi_h < hi_c):.0%} of the points above 7.5 Hz")
+    fh, ph = _peak(h, "bounce", 1.0, 2.0)
+    fc, pc = _peak(c, "bounce", 1.0, 2.0)
+    gh, qh = _peak(h, "bounce", *VEH_HULL)
+    gc, qc = _peak(c, "bounce", *VEH_HULL)
+    hb, cb = _band(h, 7.5, 99), _band(c, 7.5, 99)
+    lower = hb["bounce"].to_numpy() < cb["bounce"].to_numpy()
+    parts = {"considerably lower peak in 1-2 Hz (< -10 %)": ph < (1 - CONSIDERABLE) * pc, "lower above 7.5 Hz (every grid point)": bool(np.all(lower))}
+    return _verdict("C6.1", reading, parts, {"peak_1_2Hz_HP": ph, "peak_1_2Hz_conv": pc, "f_1_2Hz_HP": fh, "f_1_2Hz_conv": fc, "peak_hull_HP": qh, "f_hull_HP": gh, "peak_hull_conv": qc, "f_hull_conv": gc, "frac_lower_above_7p5": float(np.mean(lower))},
+                    f"bounce transmissibility peak in 1-2 Hz: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}); over 0.5-3 Hz HP {qh:.3f} at {gh:.2f} Hz, conventional {qc:.3f} at {gc:.2f} Hz; above 7.5 Hz HP lower at {np.mean(lower):.0%} of the points"
+                    + (f" (not at {_fs(hb['f'].to_numpy()[~lower])} Hz)" if not np.all(lower) else ""))
 
 
 def C6_2(h, c, reading):
-    fh, ph = _peak(h, "bounce_acceleration", 0.5, 3.0)
-    fc, pc = _peak(c, "bounce_acceleration", 0.5, 3.0)
+    fh, ph = _peak(h, "bounce_acceleration", *VEH_HULL)
+    fc, pc = _peak(c, "bounce_acceleration", *VEH_HULL)
     bh, bc = _band(h, 2.5, 10)["bounce_acceleration"].to_numpy(), _band(c, 2.5, 10)["bounce_acceleration"].to_numpy()
-    frac = float(np.mean(bh > bc))
-    ratio = float(np.mean(bh / bc))
-    parts = {"considerably lower resonant peak": ph < (1 - CONSIDERABLE) * pc, "slightly larger in 2.5-10 Hz (larger at >= 70 % of points, mean ratio < 1.1)": frac >= 0.7 and ratio < 1 + SLIGHT}
-    return _verdict("C6.2", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_larger_2p5_10": frac, "mean_ratio_2p5_10": ratio},
-                    f"bounce acceleration resonance: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz; 2.5-10 Hz: HP larger at {frac:.0%} of the points, mean ratio {ratio:.3f}")
+    d = bh / bc - 1
+    parts = {"considerably lower resonant peak (< -10 %)": ph < (1 - CONSIDERABLE) * pc, "slightly larger in 2.5-10 Hz (0 to +10 % at every grid point)": bool(np.all((d > 0) & (d < SLIGHT)))}
+    return _verdict("C6.2", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_larger_2p5_10": float(np.mean(d > 0)), "min_d_2p5_10": float(d.min()), "max_d_2p5_10": float(d.max())},
+                    f"bounce acceleration resonance: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}); 2.5-10 Hz: HP larger at {np.mean(d > 0):.0%} of the points, HP/conventional - 1 from {d.min():+.0%} to {d.max():+.0%}")
 
 
 def C6_3(h, c, reading):
-    fh, ph = _peak(h, "pitch", 0.3, 20)
-    fc, pc = _peak(c, "pitch", 0.3, 20)
-    bh, bc = _band(h, 3.0, 99)["pitch"].to_numpy(), _band(c, 3.0, 99)["pitch"].to_numpy()
-    parts = {"HP peak ≈ 0.2 rad/m (±25 %)": abs(ph - 0.2) <= 0.05, "conventional peak ≈ 1.9 rad/m (±25 %)": abs(pc - 1.9) <= 0.475, "HP lower from 3 Hz": bool(np.all(bh < bc))}
-    return _verdict("C6.3", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc},
-                    f"peak pitch transmissibility: HP {ph:.3f} rad/m at {fh:.2f} Hz, conventional {pc:.3f} rad/m at {fc:.2f} Hz; HP lower at {np.mean(bh < bc):.0%} of the points from 3 Hz")
+    fh, ph = _peak(h, "pitch", 0.0, 99)
+    fc, pc = _peak(c, "pitch", 0.0, 99)
+    bh, bc = _band(h, VEH_ABOVE_HULL, 99)["pitch"].to_numpy(), _band(c, VEH_ABOVE_HULL, 99)["pitch"].to_numpy()
+    parts = {"HP peak ≈ 0.2 rad/m (± 25 %)": abs(ph - 0.2) <= READ_OFF * 0.2, "conventional peak ≈ 1.9 rad/m (± 25 %)": abs(pc - 1.9) <= READ_OFF * 1.9, "HP peak below the conventional's": ph < pc, "HP lower at higher frequency (every grid point from 2.5 Hz)": bool(np.all(bh < bc))}
+    return _verdict("C6.3", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_lower_above_hull": float(np.mean(bh < bc))},
+                    f"peak pitch transmissibility: HP {ph:.3f} rad/m at {fh:.2f} Hz, conventional {pc:.3f} rad/m at {fc:.2f} Hz (thesis: 0.2 and 1.9); HP lower at {np.mean(bh < bc):.0%} of the points from 2.5 Hz")
 
 
 def C6_4(h, c, reading):
-    fh, ph = _peak(h, "pitch_acceleration", 7.0, 16.0)
-    fc, pc = _peak(c, "pitch_acceleration", 7.0, 16.0)
-    return _verdict("C6.4", reading, {"HP larger near wheel resonance": ph > pc}, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc},
-                    f"pitch acceleration transmissibility in 7-16 Hz: HP {ph:.1f} rad/s²/m at {fh:.2f} Hz, conventional {pc:.1f} at {fc:.2f} Hz")
+    fh, ph = _peak(h, "pitch_acceleration", *VEH_WHEEL)
+    fc, pc = _peak(c, "pitch_acceleration", *VEH_WHEEL)
+    return _verdict("C6.4", reading, {"HP peak larger in the road-wheel resonance band (9-14 Hz)": ph > pc}, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc},
+                    f"pitch acceleration transmissibility peak in 9-14 Hz: HP {ph:.1f} rad/s²/m at {fh:.2f} Hz, conventional {pc:.1f} at {fc:.2f} Hz ({ph / pc - 1:+.0%})")
 
 
 def C6_5(h, c, reading):
-    fw = {w: _peak(c, f"wheel{w}", 7.0, 16.0) for w in (1, 3, 5)}
-    hw = {w: _peak(h, f"wheel{w}", 7.0, 16.0) for w in (1, 3, 5)}
-    _, h3_hull = _peak(h, "wheel3", 0.5, 3.0)
-    _, c3_hull = _peak(c, "wheel3", 0.5, 3.0)
+    fw = {w: _peak(c, f"wheel{w}", 0.0, 99) for w in (1, 3, 5)}
+    cw = {w: _peak(c, f"wheel{w}", *VEH_WHEEL) for w in (1, 3, 5)}
+    hw = {w: _peak(h, f"wheel{w}", *VEH_WHEEL) for w in (1, 3, 5)}
+    fh_all = {w: _peak(h, f"wheel{w}", 5.0, 99)[0] for w in (1, 3, 5)}
+    _, h3_hull = _peak(h, "wheel3", *VEH_HULL)
+    _, c3_hull = _peak(c, "wheel3", *VEH_HULL)
+    wheel_f = [_peak(c, f"wheel{w}", 5.0, 99)[0] for w in (1, 3, 5)]
     parts = {
-        "wheel resonances in 9-14 Hz (conventional, wheels 1, 3, 5)": all(9.0 <= fw[w][0] <= 14.0 for w in fw),
-        "HP virtually eliminates the wheel 1 and 5 peaks (< 50 % of conventional)": all(hw[w][1] < 0.5 * fw[w][1] for w in (1, 5)),
-        "wheel 3 keeps its wheel-resonance peak (HP >= 50 % of conventional)": hw[3][1] >= 0.5 * fw[3][1],
-        "HP nearly removes the wheel 3 hull-resonance peak (< 50 %)": h3_hull < 0.5 * c3_hull,
+        "wheel resonances between 9 and 14 Hz (conventional, wheels 1, 3, 5)": all(VEH_WHEEL[0] <= x <= VEH_WHEEL[1] for x in wheel_f),
+        "HP virtually eliminates the wheel 1 and 5 resonant peaks (< 50 % of conventional)": all(hw[w][1] < PEAK_REMOVED * cw[w][1] for w in (1, 5)),
+        "wheel 3 keeps its wheel-resonance peak with HP (>= 50 % of conventional)": hw[3][1] >= PEAK_REMOVED * cw[3][1],
+        "HP nearly removes the wheel 3 hull-resonance peak (< 50 %)": h3_hull < PEAK_REMOVED * c3_hull,
     }
-    nums = {f"conv_wheel{w}_f": fw[w][0] for w in fw} | {f"conv_wheel{w}_peak": fw[w][1] for w in fw} | {f"HP_wheel{w}_peak": hw[w][1] for w in hw} | {"wheel3_hull_HP": h3_hull, "wheel3_hull_conv": c3_hull}
+    nums = {f"conv_wheel{w}_f": x for w, x in zip((1, 3, 5), wheel_f)} | {f"conv_wheel{w}_peak": cw[w][1] for w in cw} | {f"HP_wheel{w}_peak": hw[w][1] for w in hw} | {"wheel3_hull_HP": h3_hull, "wheel3_hull_conv": c3_hull}
     return _verdict("C6.5", reading, parts, nums,
-                    "wheel resonances (conventional): " + ", ".join(f"wheel {w} {fw[w][0]:.1f} Hz peak {fw[w][1]:.2f}" for w in fw) + "; HP peaks " + ", ".join(f"{hw[w][1]:.2f}" for w in hw) + f"; wheel 3 hull-resonance peak HP {h3_hull:.2f} vs {c3_hull:.2f}")
+                    "wheel resonances (conventional, above 5 Hz): " + ", ".join(f"wheel {w} {x:.2f} Hz" for w, x in zip((1, 3, 5), wheel_f)) + "; peaks in 9-14 Hz HP/conventional " + ", ".join(f"wheel {w} {hw[w][1]:.2f}/{cw[w][1]:.2f}" for w in (1, 3, 5))
+                    + f"; wheel 3 hull-resonance peak HP {h3_hull:.2f} vs {c3_hull:.2f}")
 
 
 # ---- bump runs ---------------------------------------------------------------------------------
-def _first_peak(b, name, frac=0.3):
+def _first_peak(b, name, frac=FIRST_PEAK):
     """|value| of the first local extremum exceeding ``frac`` of the peak (the first half cycle)."""
     y = np.abs(b[name])
     thr = frac * float(np.max(y))
@@ -140,46 +176,55 @@ def _q(b):
     return b.ratios()
 
 
+def _rel_peaks(H, Cv, key, v):
+    return {r: (_q(H(r, v))[f"{key}_peak"] - _q(Cv(r, v))[f"{key}_peak"]) / _q(Cv(r, v))[f"{key}_peak"] for r in (R1, R2)}
+
+
+def _peaks(H, Cv, key, v):
+    return {f"{k}_{r}": _q(f(r, v))[f"{key}_peak"] for k, f in (("HP", H), ("conv", Cv)) for r in (R1, R2)}
+
+
+def _settle_within(t, lo, hi):
+    return lo - SETTLE_S <= t <= hi + SETTLE_S
+
+
 def C6_6(H, Cv, reading):
     h1, c1 = _q(H(R1, 4.17)), _q(Cv(R1, 4.17))
     h2, c2 = _q(H(R2, 4.17)), _q(Cv(R2, 4.17))
     d1 = (h1["bounce_peak"] - c1["bounce_peak"]) / c1["bounce_peak"]
     f_h, f_c = _first_peak(H(R2, 4.17), "y_h"), _first_peak(Cv(R2, 4.17), "y_h")
-    parts = {"0.2032 m: HP slightly lower": -SLIGHT < d1 < 0, "0.3048 m: identical at first (first peak within 5 %)": rel(f_h, f_c) < SIMILAR, "0.3048 m: HP decays faster": h2["bounce_settling"] < c2["bounce_settling"]}
-    return _verdict("C6.6", reading, parts, {"dpeak_0p2032": d1, "first_peak_HP_0p3048": f_h, "first_peak_conv_0p3048": f_c, "settling_HP_0p3048": h2["bounce_settling"], "settling_conv_0p3048": c2["bounce_settling"]},
-                    f"0.2032 m peak bounce HP {h1['bounce_peak']:.4f} m vs {c1['bounce_peak']:.4f} m ({d1:+.1%}); 0.3048 m first peak {f_h:.4f} vs {f_c:.4f} m, settling {h2['bounce_settling']:.2f} vs {c2['bounce_settling']:.2f} s")
+    ds = (h2["bounce_settling"] - c2["bounce_settling"]) / c2["bounce_settling"]
+    parts = {"0.2032 m: HP peak slightly lower (0 to -10 %)": -SLIGHT < d1 < 0, "0.3048 m: identical at first (first peak within 2 %)": rel(f_h, f_c) < IDENTICAL, "0.3048 m: HP decays much faster (settling > 10 % shorter)": ds < -CONSIDERABLE}
+    return _verdict("C6.6", reading, parts, {"dpeak_0p2032": d1, "peak_HP_0p2032": h1["bounce_peak"], "peak_conv_0p2032": c1["bounce_peak"], "first_peak_HP_0p3048": f_h, "first_peak_conv_0p3048": f_c, "settling_HP_0p3048": h2["bounce_settling"], "settling_conv_0p3048": c2["bounce_settling"]},
+                    f"0.2032 m peak bounce HP {h1['bounce_peak']:.4f} m vs {c1['bounce_peak']:.4f} m ({d1:+.1%}); 0.3048 m first peak {f_h:.4f} vs {f_c:.4f} m ({f_h / f_c - 1:+.1%}), settling {h2['bounce_settling']:.2f} vs {c2['bounce_settling']:.2f} s ({ds:+.0%})")
 
 
 def C6_7(H, Cv, reading):
-    d = {r: (_q(H(r, 4.17))["bounce_peak"] - _q(Cv(r, 4.17))["bounce_peak"]) / _q(Cv(r, 4.17))["bounce_peak"] for r in (R1, R2)}
-    parts = {"0.2032 m: HP slightly higher": 0 < d[R1] < SLIGHT, "0.3048 m: HP considerably smaller": d[R2] < -CONSIDERABLE}
-    return _verdict("C6.7", reading, parts, {"dpeak_0p2032": d[R1], "dpeak_0p3048": d[R2]}, f"peak bounce, HP relative to conventional: {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m)")
-
-
-def _rel_peaks(H, Cv, key, v):
-    return {r: (_q(H(r, v))[f"{key}_peak"] - _q(Cv(r, v))[f"{key}_peak"]) / _q(Cv(r, v))[f"{key}_peak"] for r in (R1, R2)}
+    d = _rel_peaks(H, Cv, "bounce", 4.17)
+    parts = {"0.2032 m: HP peak slightly higher (0 to +10 %)": 0 < d[R1] < SLIGHT, "0.3048 m: HP peak considerably smaller (< -10 %)": d[R2] < -CONSIDERABLE}
+    return _verdict("C6.7", reading, parts, {"dpeak_0p2032": d[R1], "dpeak_0p3048": d[R2]} | _peaks(H, Cv, "bounce", 4.17), f"peak bounce, HP relative to conventional: {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m)")
 
 
 def C6_8(H, Cv, reading):
     d = _rel_peaks(H, Cv, "bounce_acceleration", 4.17)
     parts = {"HP lower for both bumps": d[R1] < 0 and d[R2] < 0, "markedly lower for 0.3048 m (< -10 %)": d[R2] < -CONSIDERABLE}
-    return _verdict("C6.8", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2]}, f"peak bounce acceleration, HP relative to conventional: {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m)")
+    return _verdict("C6.8", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2]} | _peaks(H, Cv, "bounce_acceleration", 4.17), f"peak bounce acceleration, HP relative to conventional: {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m)")
 
 
 def C6_9(H, Cv, reading):
     d = _rel_peaks(H, Cv, "pitch", 4.17)
     h1, c1, h2, c2 = _q(H(R1, 4.17)), _q(Cv(R1, 4.17)), _q(H(R2, 4.17)), _q(Cv(R2, 4.17))
-    parts = {"0.2032 m: similar pitch (< 5 %)": abs(d[R1]) < SIMILAR, "0.2032 m: conventional settles faster": c1["pitch_settling"] < h1["pitch_settling"],
-             "0.3048 m: HP considerably lower": d[R2] < -CONSIDERABLE, "0.3048 m: HP settles ≈ 2.5 s (±0.5 s)": abs(h2["pitch_settling"] - 2.5) <= 0.5, "0.3048 m: conventional beyond 4 s": c2["pitch_settling"] > 4.0}
-    return _verdict("C6.9", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "settling_HP_0p2032": h1["pitch_settling"], "settling_conv_0p2032": c1["pitch_settling"], "settling_HP_0p3048": h2["pitch_settling"], "settling_conv_0p3048": c2["pitch_settling"]},
+    parts = {"0.2032 m: similar pitch peaks (< 5 %)": abs(d[R1]) < SIMILAR, "0.2032 m: conventional settles faster": c1["pitch_settling"] < h1["pitch_settling"],
+             "0.3048 m: HP pitch considerably lower (< -10 %)": d[R2] < -CONSIDERABLE, "0.3048 m: HP settles at about 2.5 s (2.0-3.0 s)": _settle_within(h2["pitch_settling"], 2.5, 2.5), "0.3048 m: conventional still oscillating beyond 4 s": c2["pitch_settling"] > 4.0}
+    return _verdict("C6.9", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "settling_HP_0p2032": h1["pitch_settling"], "settling_conv_0p2032": c1["pitch_settling"], "settling_HP_0p3048": h2["pitch_settling"], "settling_conv_0p3048": c2["pitch_settling"]} | _peaks(H, Cv, "pitch", 4.17),
                     f"peak pitch HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m); settling 0.2032 m HP {h1['pitch_settling']:.2f} s / conv {c1['pitch_settling']:.2f} s, 0.3048 m HP {h2['pitch_settling']:.2f} s / conv {c2['pitch_settling']:.2f} s")
 
 
 def C6_10(H, Cv, reading):
     d = _rel_peaks(H, Cv, "pitch_acceleration", 4.17)
     h2, c2 = _q(H(R2, 4.17)), _q(Cv(R2, 4.17))
-    parts = {"0.2032 m: similar (< 5 %)": abs(d[R1]) < SIMILAR, "0.3048 m: HP significantly higher peaks": d[R2] > CONSIDERABLE, "0.3048 m: HP settles faster": h2["pitch_acceleration_settling"] < c2["pitch_acceleration_settling"]}
-    return _verdict("C6.10", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "settling_HP": h2["pitch_acceleration_settling"], "settling_conv": c2["pitch_acceleration_settling"]},
+    parts = {"0.2032 m: similar peaks (< 5 %)": abs(d[R1]) < SIMILAR, "0.3048 m: HP significantly higher peaks (> +10 %)": d[R2] > CONSIDERABLE, "0.3048 m: HP settles faster": h2["pitch_acceleration_settling"] < c2["pitch_acceleration_settling"]}
+    return _verdict("C6.10", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "settling_HP": h2["pitch_acceleration_settling"], "settling_conv": c2["pitch_acceleration_settling"]} | _peaks(H, Cv, "pitch_acceleration", 4.17),
                     f"peak pitch acceleration HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m); 0.3048 m settling {h2['pitch_acceleration_settling']:.2f} vs {c2['pitch_acceleration_settling']:.2f} s")
 
 
@@ -187,69 +232,75 @@ def C6_11(H, Cv, reading):
     qs = {(k, r): _q(f(r, 4.17)) for k, f in (("HP", H), ("conv", Cv)) for r in (R1, R2)}
     t1 = [qs[(k, r)]["wheel1_t_peak"] for k in ("HP", "conv") for r in (R1, R2)]
     t5 = [qs[(k, r)]["wheel5_t_peak"] for k in ("HP", "conv") for r in (R1, R2)]
-    low = all(qs[("HP", r)][f"wheel{w}_peak"] < (1 - CONSIDERABLE) * qs[("conv", r)][f"wheel{w}_peak"] for w in (1, 5) for r in (R1, R2))
+    dw = {(w, r): qs[("HP", r)][f"wheel{w}_peak"] / qs[("conv", r)][f"wheel{w}_peak"] - 1 for w in (1, 5) for r in (R1, R2)}
     sh = max(qs[("HP", R2)]["wheel1_settling"], qs[("HP", R2)]["wheel5_settling"])
     sc = min(qs[("conv", R2)]["wheel1_settling"], qs[("conv", R2)]["wheel5_settling"])
-    parts = {"wheel 1 peaks near 0.6 s": all(abs(t - 0.6) <= 0.1 for t in t1), "wheel 5 peaks near 1.2 s": all(abs(t - 1.2) <= 0.1 for t in t5), "HP wheel 1 and 5 peaks considerably lower, both bumps": low,
-             "0.3048 m: HP wheels settle ≈ 2 s (±0.5 s)": abs(sh - 2.0) <= 0.5, "0.3048 m: conventional beyond 4 s": sc > 4.0}
+    parts = {"wheel 1 peaks near 0.6 s (± 0.1 s)": all(abs(t - 0.6) <= NEAR_S for t in t1), "wheel 5 peaks near 1.2 s (± 0.1 s)": all(abs(t - 1.2) <= NEAR_S for t in t5),
+             "HP wheel 1 and 5 peaks considerably lower (< -10 %), both bumps": all(x < -CONSIDERABLE for x in dw.values()),
+             "0.3048 m: HP wheels 1 and 5 settle at about 2 s (1.5-2.5 s)": _settle_within(sh, 2.0, 2.0), "0.3048 m: conventional wheels still oscillating beyond 4 s": sc > 4.0}
     nums = {f"{k}_{r}_w{w}_peak": qs[(k, r)][f"wheel{w}_peak"] for k in ("HP", "conv") for r in (R1, R2) for w in (1, 5)} | {"t1_min": min(t1), "t1_max": max(t1), "t5_min": min(t5), "t5_max": max(t5), "settling_HP": sh, "settling_conv": sc}
     return _verdict("C6.11", reading, parts, nums,
-                    f"wheel 1 peak at {min(t1):.2f}-{max(t1):.2f} s, wheel 5 at {min(t5):.2f}-{max(t5):.2f} s; peaks HP/conv wheel 1: {qs[('HP', R1)]['wheel1_peak']:.3f}/{qs[('conv', R1)]['wheel1_peak']:.3f} m (0.2032), {qs[('HP', R2)]['wheel1_peak']:.3f}/{qs[('conv', R2)]['wheel1_peak']:.3f} m (0.3048); 0.3048 m settling HP {sh:.2f} s, conventional {sc:.2f} s")
+                    f"wheel 1 peaks at {min(t1):.2f}-{max(t1):.2f} s, wheel 5 at {min(t5):.2f}-{max(t5):.2f} s; HP relative to conventional: wheel 1 {dw[(1, R1)]:+.0%} / {dw[(1, R2)]:+.0%}, wheel 5 {dw[(5, R1)]:+.0%} / {dw[(5, R2)]:+.0%} (0.2032 / 0.3048 m); 0.3048 m settling HP {sh:.2f} s, conventional {sc:.2f} s")
 
 
 def C6_12(H, Cv, reading):
     qs = {(k, r): _q(f(r, 4.17)) for k, f in (("HP", H), ("conv", Cv)) for r in (R1, R2)}
     higher = all(qs[("HP", r)]["wheel3_peak"] > qs[("conv", r)]["wheel3_peak"] for r in (R1, R2))
-    parts = {"HP wheel 3 peaks higher (both bumps)": higher, "settles faster for 0.2032 m than for 0.3048 m": qs[("HP", R1)]["wheel3_settling"] < qs[("HP", R2)]["wheel3_settling"]}
-    return _verdict("C6.12", reading, parts, {f"{k}_{r}_w3": qs[(k, r)]["wheel3_peak"] for k in ("HP", "conv") for r in (R1, R2)} | {"settling_HP_0p2032": qs[("HP", R1)]["wheel3_settling"], "settling_HP_0p3048": qs[("HP", R2)]["wheel3_settling"]},
-                    f"wheel 3 peak HP/conv {qs[('HP', R1)]['wheel3_peak']:.3f}/{qs[('conv', R1)]['wheel3_peak']:.3f} m (0.2032), {qs[('HP', R2)]['wheel3_peak']:.3f}/{qs[('conv', R2)]['wheel3_peak']:.3f} m (0.3048); HP settling {qs[('HP', R1)]['wheel3_settling']:.2f} s vs {qs[('HP', R2)]['wheel3_settling']:.2f} s")
+    s1h, s1c = qs[("HP", R1)]["wheel3_settling"], qs[("conv", R1)]["wheel3_settling"]
+    s2h = qs[("HP", R2)]["wheel3_settling"]
+    parts = {"HP wheel 3 peaks higher (both bumps)": higher, "0.2032 m: HP wheel 3 settles very rapidly (> 10 % sooner than conventional)": s1h < (1 - CONSIDERABLE) * s1c, "0.3048 m: HP wheel 3 keeps oscillating (not settled by 4 s)": s2h > STILL_OSCILLATING_S}
+    return _verdict("C6.12", reading, parts, {f"{k}_{r}_w3": qs[(k, r)]["wheel3_peak"] for k in ("HP", "conv") for r in (R1, R2)} | {"settling_HP_0p2032": s1h, "settling_conv_0p2032": s1c, "settling_HP_0p3048": s2h},
+                    f"wheel 3 peak HP/conv {qs[('HP', R1)]['wheel3_peak']:.3f}/{qs[('conv', R1)]['wheel3_peak']:.3f} m (0.2032), {qs[('HP', R2)]['wheel3_peak']:.3f}/{qs[('conv', R2)]['wheel3_peak']:.3f} m (0.3048); settling 0.2032 m HP {s1h:.2f} s vs conv {s1c:.2f} s, 0.3048 m HP {s2h:.2f} s (the undamped wheel rings through the 6 s record)")
 
 
 def C6_13(H, Cv, reading):
     d = _rel_peaks(H, Cv, "bounce", 6.94)
     sett = {r: (_q(H(r, 6.94))["bounce_settling"], _q(Cv(r, 6.94))["bounce_settling"]) for r in (R1, R2)}
     parts = {"peak bounce similar (< 5 %), both bumps": abs(d[R1]) < SIMILAR and abs(d[R2]) < SIMILAR, "HP decays faster, both bumps": all(a < b for a, b in sett.values())}
-    return _verdict("C6.13", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2]} | {f"settling_{r}_{k}": s[i] for r, s in sett.items() for i, k in enumerate(("HP", "conv"))},
+    return _verdict("C6.13", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2]} | {f"settling_{r}_{k}": s[i] for r, s in sett.items() for i, k in enumerate(("HP", "conv"))} | _peaks(H, Cv, "bounce", 6.94),
                     f"peak bounce HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m); settling HP/conv {sett[R1][0]:.2f}/{sett[R1][1]:.2f} s, {sett[R2][0]:.2f}/{sett[R2][1]:.2f} s")
 
 
 def C6_14(H, Cv, reading):
     d = _rel_peaks(H, Cv, "bounce_acceleration", 6.94)
     s = _q(H(R2, 6.94))["bounce_acceleration_settling"]
-    parts = {"0.2032 m: HP higher": d[R1] > 0, "0.3048 m: HP significantly lower": d[R2] < -CONSIDERABLE, "HP settles ≈ 2 s (±0.5 s, 0.3048 m)": abs(s - 2.0) <= 0.5}
-    return _verdict("C6.14", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "settling_HP_0p3048": s},
-                    f"peak bounce acceleration HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m); HP settles at {s:.2f} s (0.3048 m)")
+    sc = _q(Cv(R2, 6.94))["bounce_acceleration_settling"]
+    parts = {"0.2032 m: HP higher peak": d[R1] > 0, "0.3048 m: HP significantly lower peak (< -10 %)": d[R2] < -CONSIDERABLE, "0.3048 m: HP settles at about 2 s (1.5-2.5 s)": _settle_within(s, 2.0, 2.0)}
+    return _verdict("C6.14", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "settling_HP_0p3048": s, "settling_conv_0p3048": sc} | _peaks(H, Cv, "bounce_acceleration", 6.94),
+                    f"peak bounce acceleration HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m); 0.3048 m settling HP {s:.2f} s, conventional {sc:.2f} s")
 
 
 def C6_15(H, Cv, reading):
     d = _rel_peaks(H, Cv, "pitch", 6.94)
     first = {r: rel(_first_peak(H(r, 6.94), "phi_h"), _first_peak(Cv(r, 6.94), "phi_h")) for r in (R1, R2)}
     sett = {r: _q(H(r, 6.94))["pitch_settling"] for r in (R1, R2)}
-    parts = {"first half cycle nearly identical (< 5 %)": all(v < SIMILAR for v in first.values()), "HP settles in 1.5-2 s": all(1.5 - 0.25 <= v <= 2.0 + 0.25 for v in sett.values()), "HP peak pitch considerably lower, both bumps": d[R1] < -CONSIDERABLE and d[R2] < -CONSIDERABLE}
-    return _verdict("C6.15", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "first_diff_0p2032": first[R1], "first_diff_0p3048": first[R2], "settling_0p2032": sett[R1], "settling_0p3048": sett[R2]},
+    parts = {"first half cycle nearly identical (first peaks within 2 %)": all(v < IDENTICAL for v in first.values()), "HP settles between 1.5 and 2 s (1.0-2.5 s), both bumps": all(_settle_within(v, 1.5, 2.0) for v in sett.values()), "HP peak pitch considerably lower (< -10 %), both bumps": d[R1] < -CONSIDERABLE and d[R2] < -CONSIDERABLE}
+    return _verdict("C6.15", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2], "first_diff_0p2032": first[R1], "first_diff_0p3048": first[R2], "settling_0p2032": sett[R1], "settling_0p3048": sett[R2]} | _peaks(H, Cv, "pitch", 6.94),
                     f"peak pitch HP vs conventional {d[R1]:+.1%} / {d[R2]:+.1%}; first half cycle differs by {first[R1]:.1%} / {first[R2]:.1%}; HP settles at {sett[R1]:.2f} / {sett[R2]:.2f} s (0.2032 / 0.3048 m)")
 
 
 def C6_16(H, Cv, reading):
     d = _rel_peaks(H, Cv, "pitch_acceleration", 6.94)
-    parts = {"0.2032 m: conventional lower": d[R1] > 0, "0.3048 m: HP significantly lower": d[R2] < -CONSIDERABLE}
-    return _verdict("C6.16", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2]}, f"peak pitch acceleration HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m)")
+    parts = {"0.2032 m: conventional lower": d[R1] > 0, "0.3048 m: HP significantly lower (< -10 %)": d[R2] < -CONSIDERABLE}
+    return _verdict("C6.16", reading, parts, {"d_0p2032": d[R1], "d_0p3048": d[R2]} | _peaks(H, Cv, "pitch_acceleration", 6.94), f"peak pitch acceleration HP vs conventional {d[R1]:+.1%} (0.2032 m), {d[R2]:+.1%} (0.3048 m)")
 
 
 def C6_17(H, Cv, reading):
     qs = {(k, r): _q(f(r, 6.94)) for k, f in (("HP", H), ("conv", Cv)) for r in (R1, R2)}
-    lower = all(qs[("HP", r)][f"wheel{w}_peak"] < qs[("conv", r)][f"wheel{w}_peak"] for w in (1, 5) for r in (R1, R2))
-    faster = all(qs[("HP", r)][f"wheel{w}_settling"] < qs[("conv", r)][f"wheel{w}_settling"] for w in (1, 5) for r in (R1, R2))
-    sh = [qs[("HP", r)][f"wheel{w}_settling"] for w in (1, 5) for r in (R1, R2)]
-    sc = [qs[("conv", r)][f"wheel{w}_settling"] for w in (1, 5) for r in (R1, R2)]
-    parts = {"HP lower peaks": lower, "HP settles faster": faster, "HP ≈ 1.5-1.7 s (1.0-2.2 s)": all(1.0 <= s <= 2.2 for s in sh), "conventional ≈ 3.5 s (3.0-4.0 s)": all(3.0 <= s <= 4.0 for s in sc)}
-    return _verdict("C6.17", reading, parts, {"settling_HP_min": min(sh), "settling_HP_max": max(sh), "settling_conv_min": min(sc), "settling_conv_max": max(sc)},
-                    f"wheels 1/5 settling HP {min(sh):.2f}-{max(sh):.2f} s, conventional {min(sc):.2f}-{max(sc):.2f} s; HP peaks lower in {'all' if lower else 'not all'} four cases")
+    cases = [(w, r) for w in (1, 5) for r in (R1, R2)]
+    lower = all(qs[("HP", r)][f"wheel{w}_peak"] < qs[("conv", r)][f"wheel{w}_peak"] for w, r in cases)
+    faster = all(qs[("HP", r)][f"wheel{w}_settling"] < qs[("conv", r)][f"wheel{w}_settling"] for w, r in cases)
+    sh = {c: qs[("HP", c[1])][f"wheel{c[0]}_settling"] for c in cases}
+    sc = {c: qs[("conv", c[1])][f"wheel{c[0]}_settling"] for c in cases}
+    parts = {"HP lower peaks (wheels 1, 5, both bumps)": lower, "HP settles faster": faster, "HP settles at about 1.5-1.7 s (1.0-2.2 s)": all(_settle_within(s, 1.5, 1.7) for s in sh.values()), "conventional settles at about 3.5 s (3.0-4.0 s)": all(_settle_within(s, 3.5, 3.5) for s in sc.values())}
+    nums = {f"settling_HP_w{w}_{r}": sh[(w, r)] for w, r in cases} | {f"settling_conv_w{w}_{r}": sc[(w, r)] for w, r in cases} | {f"{k}_{r}_w{w}_peak": qs[(k, r)][f"wheel{w}_peak"] for k in ("HP", "conv") for w, r in cases}
+    return _verdict("C6.17", reading, parts, nums,
+                    "wheel settling HP / conventional: " + ", ".join(f"wheel {w} {r} m {sh[(w, r)]:.2f} / {sc[(w, r)]:.2f} s" for w, r in cases) + f"; HP peaks lower in {'all' if lower else 'not all'} four cases")
 
 
 def C6_18(H, Cv, reading):
     d = {r: rel(_q(H(r, 6.94))["wheel3_peak"], _q(Cv(r, 6.94))["wheel3_peak"]) for r in (R1, R2)}
-    return _verdict("C6.18", reading, {"virtually identical (< 2 %), both bumps": d[R1] < IDENTICAL and d[R2] < IDENTICAL}, {"d_0p2032": d[R1], "d_0p3048": d[R2]},
+    return _verdict("C6.18", reading, {"wheel 3 peak virtually identical (< 2 %), both bumps": d[R1] < IDENTICAL and d[R2] < IDENTICAL}, {"d_0p2032": d[R1], "d_0p3048": d[R2]} | {f"{k}_{r}_w3": _q(f(r, 6.94))["wheel3_peak"] for k, f in (("HP", H), ("conv", Cv)) for r in (R1, R2)},
                     f"wheel 3 peak differs by {d[R1]:.1%} (0.2032 m), {d[R2]:.1%} (0.3048 m)")
 
 

@@ -164,8 +164,21 @@ def parameter_shocks(
 
 
 # ---- Chapter 6 -------------------------------------------------------------------------------
-VEHICLE_GRID = np.round(np.geomspace(0.3, 20.0, 30), 4)
-"""Frequency grid of the vehicle sweeps (Hz)."""
+def _vehicle_grid() -> np.ndarray:
+    coarse = np.round(np.geomspace(0.3, 20.0, 30), 4)
+    hull = np.round(np.arange(1.2, 2.601, 0.1), 4)  # hull bounce and pitch resonances (1.3-2.3 Hz)
+    wheel = np.round(np.arange(9.0, 13.501, 0.25), 4)  # road-wheel resonances (10.2-12.4 Hz)
+    dense = np.concatenate([hull, wheel])
+    keep = [f for f in coarse if np.min(np.abs(dense - f)) > 0.04 * f]
+    return np.unique(np.concatenate([keep, dense]))
+
+
+VEHICLE_GRID = _vehicle_grid()
+"""Frequency grid of the vehicle sweeps (Hz): 0.3-20 Hz, 0.1 Hz apart over the hull resonances
+and 0.25 Hz apart over the road-wheel resonances."""
+VEHICLE_MAX_TIME = 200.0
+"""s: the longest harmonic run. The almost undamped wheel modes of stations 2-4 (N19) need
+100-300 s to settle near their resonances; 40 s left the pitch acceleration there 30 % short."""
 VEHICLE_CONFIGS = {
     # name -> (stations, sizing)
     "conventional": ("conventional", "equilibrium"),
@@ -184,6 +197,7 @@ def vehicle_sweeps(
     fmu: str | None = None,
     cache=None,
     progress=True,
+    max_time: float = VEHICLE_MAX_TIME,
 ) -> dict[tuple[str, float], pd.DataFrame]:
     """Vehicle transmissibilities keyed (configuration, Y), run as one parallel batch."""
     from .parallel import pmap
@@ -195,7 +209,7 @@ def vehicle_sweeps(
         for Y in amplitudes:
             params = vehicle.parameters(stations, sizing)
             for f in freqs:
-                tasks.append(dict(fmu_path=path, f=float(f), Y=float(Y), params=params, samples_per_period=100, ramp_time=4.0, tol=1e-3, settle_periods=3, max_time=40.0))
+                tasks.append(dict(fmu_path=path, f=float(f), Y=float(Y), params=params, samples_per_period=100, ramp_time=4.0, tol=1e-3, settle_periods=3, max_time=max_time))
                 owner.append((c, Y))
     raw = pmap(vehicle._harmonic_task, tasks, fmu_path=path, cache=cache, desc="vehicle sweeps", progress=progress)
     out: dict = {}

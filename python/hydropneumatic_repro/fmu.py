@@ -90,6 +90,7 @@ class FmuModel:
         for td in self.md.typeDefinitions:
             if getattr(td, "type", None) == "Enumeration":
                 self.enums[td.name] = {it.name: int(it.value) for it in td.items}
+        self.log_categories: list[str] = [c.name for c in getattr(self.md, "logCategories", [])]
         self.variables: dict[str, Variable] = {}
         for v in self.md.modelVariables:
             self.variables[v.name] = Variable(
@@ -191,8 +192,19 @@ class Instance:
             instanceName=name,
         )
         self.fmu.instantiate(callbacks=self._callbacks, loggingOn=False)
+        self._enable_warnings()
         self._fresh = True
         self.time = 0.0
+
+    WARNING_CATEGORIES = ("logStatusError", "logStatusWarning")
+    """Categories collected in :attr:`messages`: errors and the model's validity warnings
+    (cavitation, arm rotation beyond the small-angle range), not the verbose ones."""
+
+    def _enable_warnings(self) -> None:
+        # loggingOn = false at instantiation passes errors only; fmi2Reset restores that filter
+        cats = [c for c in self.WARNING_CATEGORIES if c in self.model.log_categories]
+        if cats:
+            self.fmu.setDebugLogging(True, cats)
 
     def _log(self, env, instance_name, status, category, message):
         cat = category.decode("utf-8", "replace") if category else ""
@@ -242,6 +254,7 @@ class Instance:
         """Reset (unless fresh), set ``parameters``, set up the experiment and initialize."""
         if not self._fresh:
             self.fmu.reset()
+            self._enable_warnings()
         self._fresh = False
         self.messages = []
         try:

@@ -1,7 +1,14 @@
-"""Reduced-grid data sets of the Chapter 5 experiments, computed once per process.
+"""The data sets of the claim tests, computed once per pytest process.
 
-The claim tests (tests/python/test_claims_*.py) share these: each data set runs the FMU once per
-pytest process, in parallel, without the disk cache (a test must exercise the FMU it tests).
+The claim tests (tests/python/test_claims_ch5.py, test_claims_ch6.py) share these. Each data set
+runs the packaged FMUs once per process, in parallel, without the disk cache: a test must
+exercise the FMU it tests, never a stored result of an older one.
+
+Grids: the isolator's sweeps are cheap (about 10 s for all 13 variants on 2 cores), so the tests
+use the report's grid and the tests' numbers are the report's numbers. The vehicle's runs near
+its almost undamped wheel resonances last up to 200 simulated seconds; the tests use a subset of
+the report's grid (every hull-resonance point, every other wheel-resonance point) with the same
+run settings, so every value they see is one the report also shows.
 """
 
 from __future__ import annotations
@@ -13,14 +20,29 @@ import numpy as np
 from . import experiments as X
 from .fmu import default_fmu
 
-TEST_GRID = np.array([0.15, 0.25, 0.4, 0.6, 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0])
-"""Frequencies (Hz) of the claim tests: the resonance at 0.05 Hz spacing, a few points below
-(lock-up) and above (isolation range) and the top of the thesis's band."""
-TEST_BETA_RATIOS = (1.0, 0.5, 0.2, 0.1, 0.05, 0.01)
+TEST_GRID = X.FULL_GRID
+"""Isolator frequencies (Hz) of the claim tests: the report's grid."""
+TEST_BETA_RATIOS = X.BETA_RATIOS
+
+
+def _vehicle_test_grid() -> np.ndarray:
+    g = X.VEHICLE_GRID
+    hull = g[(g >= 1.15) & (g <= 2.65)]
+    wheel = g[(g >= 9.0) & (g <= 13.5)][::2]
+    rest = g[(g < 1.15) | ((g > 2.65) & (g < 9.0)) | (g > 13.5)][::2]
+    return np.unique(np.concatenate([hull, wheel, rest, [g[-1]]]))
+
+
+TEST_VEHICLE_GRID = _vehicle_test_grid()
+"""Vehicle frequencies (Hz) of the claim tests: a subset of the report's grid."""
 
 
 def isolator_path() -> str:
     return str(default_fmu("HydropneumaticIsolator"))
+
+
+def vehicle_path() -> str:
+    return str(default_fmu("TrackedVehicle"))
 
 
 @lru_cache(maxsize=None)
@@ -54,3 +76,35 @@ def parameter_shocks():
 @lru_cache(maxsize=None)
 def linearized():
     return X.linearized(TEST_GRID)
+
+
+@lru_cache(maxsize=None)
+def vehicle_sweeps():
+    """Transmissibilities keyed (configuration, Y) for both sizings and both amplitudes (N17, N19)."""
+    return X.vehicle_sweeps(freqs=TEST_VEHICLE_GRID, fmu=vehicle_path(), progress=False)
+
+
+@lru_cache(maxsize=None)
+def bumps():
+    """The 2 x 2 bump matrix for the conventional vehicle and both HP sizings (N17, N18)."""
+    return X.bump_matrix(fmu=vehicle_path(), progress=False)
+
+
+def expect(v, holds: str, numbers: dict | None = None, rel: float = 0.01) -> None:
+    """Assert a verdict statement by statement and its numbers.
+
+    ``holds`` has one letter per statement of the claim, in the order of ``v.parts``: ``Y`` where
+    our model reproduces the statement, ``N`` where it departs (the test then pins what the model
+    does show through ``numbers``). ``numbers`` maps a key of ``v.numbers`` to its measured value,
+    checked to ``rel`` (relative), or to ``(value, abs_tol)``.
+    """
+    got = "".join("Y" if ok else "N" for ok in v.parts.values())
+    listing = "\n".join(f"  {'Y' if ok else 'N'}  {k}" for k, ok in v.parts.items())
+    assert got == holds, f"{v.claim} [{v.reading}]: expected {holds}, measured {got}\n{listing}\n{v.detail}"
+    bad = []
+    for key, want in (numbers or {}).items():
+        have = v.numbers[key]
+        value, tol = want if isinstance(want, tuple) else (want, rel * abs(want))
+        if not abs(have - value) <= tol:
+            bad.append(f"  {key} = {have:.6g}, expected {value:.6g} +- {tol:.3g}")
+    assert not bad, f"{v.claim} [{v.reading}]:\n" + "\n".join(bad) + f"\n{v.detail}"

@@ -154,6 +154,7 @@ def _harmonic_task(
     tol: float,
     settle_periods: int,
     max_time: float,
+    window: float = 10.0,
 ) -> dict:
     """Steady state under in-phase harmonic terrain y_R = Y w(t) sin(2 pi f t) at all wheels.
 
@@ -163,7 +164,11 @@ def _harmonic_task(
     the almost undamped wheel modes of stations 2-4 (N19) for tens of seconds; the slow envelope
     leaves them nearly unexcited. After the ramp, periods are run until every transmissibility
     changes by less than ``tol`` (relative) over ``settle_periods`` consecutive periods, or until
-    ``max_time``.
+    ``max_time``. A run that reaches ``max_time`` without a periodic steady state (near the
+    road-wheel and hull resonances the arms ride on their stops, beyond theta_b, and the response
+    stays aperiodic) reports, instead of its last period, the largest value of each
+    transmissibility over the last ``window`` seconds: the envelope of the aperiodic response,
+    with ``converged`` False.
     """
     inst = _fmu.instance(fmu_path)
     inst.start({**params, "terrain.kind": "input"})
@@ -198,6 +203,8 @@ def _harmonic_task(
     change = float("inf")
     p = 0
     ones = [1] * 5
+    recent: list[dict] = []
+    n_window = max(settle_periods, int(math.ceil(window / T)))
     for p in range(max_periods):
         base = p * n
         for k in range(n):
@@ -215,12 +222,15 @@ def _harmonic_task(
                 m[key] = metrics.half_peak_to_peak(tt, block[:, j]) / (w**k_w * Y)
             change = metrics.metrics_change(prev, m) if prev is not None else float("inf")
             prev = m
+            recent.append(m)
+            if len(recent) > n_window:
+                recent.pop(0)
             stable = stable + 1 if change < tol else 0
             if stable >= settle_periods:
                 converged = True
                 break
         block[0] = block[n]
-    out = dict(m)
+    out = dict(m) if converged or not recent else {k: max(r[k] for r in recent) for k in m}
     out.update(f=f, Y=Y, periods=p + 1, t_end=(p + 1) * T, converged=converged, change=change, n_warnings=len(inst.warnings()))
     return out
 
@@ -236,7 +246,7 @@ def vehicle_frequency_response(
     ramp_time: float = 4.0,
     tol: float = 1e-3,
     settle_periods: int = 3,
-    max_time: float = 40.0,
+    max_time: float = 200.0,
     cache: object = None,
     progress: bool | str = True,
     n_jobs: int | None = None,
