@@ -28,6 +28,7 @@ from . import isolator, vehicle
 from .figures import CAPTIONS
 from .linearization import Linearization
 from .params import static_state
+from .qualifiers import RULES
 
 FIG_CLAIMS_5 = {
     "5.1": ["C5.1", "C5.2"], "5.2": ["C5.3"], "5.3": ["C5.4"], "5.4": ["C5.4"], "5.5": ["C5.5"], "5.6": ["C5.5"],
@@ -314,6 +315,16 @@ def summary_html(verdicts: dict[str, list[C.Verdict]], claim_texts: dict[str, st
     return "<table><tr><th>claim</th><th>thesis says</th><th>reading</th><th>verdict</th><th>our numbers</th></tr>" + "".join(rows) + "</table>"
 
 
+def verdicts_markdown(verdicts: dict[str, list[C.Verdict]]) -> str:
+    """The verdict table as Markdown: claim, reading, verdict, statements (Y/N), numbers."""
+    rows = ["| claim | reading | verdict | statements | our numbers |", "| --- | --- | --- | --- | --- |"]
+    for cid, vs in verdicts.items():
+        for v in vs:
+            st = "; ".join(f"{'✔' if ok else '✘'} {k}" for k, ok in v.parts.items())
+            rows.append(f"| {cid} | {v.reading} | {v.status} | {st} | {v.detail} |".replace("\n", " "))
+    return "\n".join(rows) + "\n"
+
+
 def section_html(number: str, fig_path: str | None, verdicts: list[C.Verdict], extra: str = "", note: str = "") -> str:
     img = f"<img src='{fig_path}' alt='Figure {number}'>" if fig_path else "<p><i>not regenerated: " + html.escape(note) + "</i></p>"
     return (f"<section id='fig{number}'><h3>Figure {number}</h3><figure><figcaption>{html.escape(CAPTIONS.get(number, ''))}</figcaption>{img}</figure>"
@@ -359,9 +370,10 @@ def write_html(out: Path, d5, v5, extra5, figs, d6, v6, extra6, note6, timer: Ti
     parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>Reproduction of the thesis through the FMUs</title><style>{CSS}</style></head><body>"]
     parts.append("<h1>Hydropneumatic suspension: the thesis's Chapters 5 and 6 reproduced through the FMUs</h1>")
     parts.append("<p class='small'>" + html.escape(f"Generated {meta['date']} by hydropneumatic_repro; isolator FMU GUID {meta['guid5']}" + (f", vehicle FMU GUID {meta['guid6']}" if meta.get('guid6') else "") + f"; wall time {timer.total:.0f} s ({meta['cache']}).") + "</p>")
-    parts.append("<p>Each section is one figure of the thesis (its number and caption), regenerated from our FMUs, with the claims of the prose that it supports, our numbers, and a verdict per claim. Where an interpretation decides a verdict both readings are shown: shocks with the base moving down (the thesis's convention) and up (MODEL-NOTES N9); the vehicle with both strut sizings (N17) and both harmonic amplitudes (N19). The qualifiers of the prose have fixed meanings: " + html.escape(C.__doc__.split("used the same way")[1].split("Relative differences")[0].strip().replace("\n", " ")) + "</p>")
+    parts.append("<p>Each section is one figure of the thesis (its number and caption), regenerated from our FMUs, with the claims of the prose that it supports, our numbers, and a verdict per claim. Where an interpretation decides a verdict both readings are shown: shocks with the base moving down (the thesis's convention) and up (MODEL-NOTES N9); the vehicle with both strut sizings (N17) and both harmonic amplitudes (N19). The qualifiers of the prose have one fixed meaning each, the same for every claim (table below).</p>")
     parts.append("<p>Verdicts: " + ", ".join(f"{k}: {n}" for k, n in sorted(counts.items())) + ".</p>")
     parts.append("<h2>Summary</h2>" + summary_html(allv, texts))
+    parts.append("<h2>Meaning of the prose's qualifiers</h2>" + table_html(pd.DataFrame(RULES, columns=["the prose says", "it means here"])))
     parts.append("<h2>Numbers</h2>" + numbers_html(d5, d6))
     parts.append("<h2>Chapter 5: single-DOF isolator</h2>")
     for n in sorted(FIG_CLAIMS_5, key=lambda k: int(k.split(".")[1])):
@@ -416,8 +428,10 @@ def build(out: Path, dist: Path | None = None, cache_dir: Path | None = None, qu
         "cache": f"cache: {cache.hits} hits, {cache.misses} misses",
     }
     path = write_html(out, d5, v5, extra5, figs, d6, v6, extra6, note6, timer, meta)
-    summary = {cid: [dict(reading=v.reading, status=v.status, detail=v.detail, numbers=v.numbers) for v in vs] for cid, vs in (dict(v5) | dict(v6 or {})).items()}
+    allv = dict(v5) | dict(v6 or {})
+    summary = {cid: [dict(reading=v.reading, status=v.status, detail=v.detail, parts=v.parts, numbers=v.numbers) for v in vs] for cid, vs in allv.items()}
     (out / "verdicts.json").write_text(json.dumps(summary, indent=1))
+    (out / "verdicts.md").write_text(verdicts_markdown(allv), encoding="utf-8")
     shutdown()
     print(f"[reproduce] wrote {path} in {timer.total:.1f} s ({meta['cache']})", file=sys.stderr)
     return path

@@ -4,11 +4,10 @@ The claim tests (tests/python/test_claims_ch5.py, test_claims_ch6.py) share thes
 runs the packaged FMUs once per process, in parallel, without the disk cache: a test must
 exercise the FMU it tests, never a stored result of an older one.
 
-Grids: the isolator's sweeps are cheap (about 10 s for all 13 variants on 2 cores), so the tests
-use the report's grid and the tests' numbers are the report's numbers. The vehicle's runs near
-its almost undamped wheel resonances last up to 200 simulated seconds; the tests use a subset of
-the report's grid (every hull-resonance point, every other wheel-resonance point) with the same
-run settings, so every value they see is one the report also shows.
+Grids: the tests use the report's grids and run settings, so the tests' numbers are the report's
+numbers. The isolator's sweeps are cheap (about 10 s for all 13 variants on 2 cores); the vehicle's
+take about 2 minutes, most of it in the runs near the almost undamped wheel resonances (up to 200
+simulated seconds each), where the sharp, aperiodic peaks make any coarser grid change verdicts.
 """
 
 from __future__ import annotations
@@ -25,16 +24,8 @@ TEST_GRID = X.FULL_GRID
 TEST_BETA_RATIOS = X.BETA_RATIOS
 
 
-def _vehicle_test_grid() -> np.ndarray:
-    g = X.VEHICLE_GRID
-    hull = g[(g >= 1.15) & (g <= 2.65)]
-    wheel = g[(g >= 9.0) & (g <= 13.5)][::2]
-    rest = g[(g < 1.15) | ((g > 2.65) & (g < 9.0)) | (g > 13.5)][::2]
-    return np.unique(np.concatenate([hull, wheel, rest, [g[-1]]]))
-
-
-TEST_VEHICLE_GRID = _vehicle_test_grid()
-"""Vehicle frequencies (Hz) of the claim tests: a subset of the report's grid."""
+TEST_VEHICLE_GRID = X.VEHICLE_GRID
+"""Vehicle frequencies (Hz) of the claim tests: the report's grid."""
 
 
 def isolator_path() -> str:

@@ -59,23 +59,24 @@ def test_C6_1_hull_bounce_transmissibility_lower_in_1_2_Hz_except_small_amplitud
     exactly sized strut is stiffer than the bar it replaces). With the equilibrium sizing at
     0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.78 vs 5.95 at 2.1 Hz).
     "Lower above 7.5 Hz" departs from C6.1 in every reading: at the road-wheel resonances the HP
-    vehicle is lower at only 25-58 % of the grid points."""
+    vehicle is lower at only 22-52 % of the grid points."""
     v = freq(C6.C6_1)
     expect(v[0], "NN", {"peak_1_2Hz_HP": 4.7451, "peak_1_2Hz_conv": 4.8426, "f_1_2Hz_HP": (1.8, HZ)})
     expect(v[1], "YN", {"peak_1_2Hz_HP": 3.9574, "peak_1_2Hz_conv": 5.7316, "peak_hull_HP": 5.7808, "f_hull_HP": (2.4, HZ), "peak_hull_conv": 5.9468})
-    expect(v[2], "YN", {"peak_1_2Hz_HP": 3.7453, "f_1_2Hz_HP": (1.6, HZ), "frac_lower_above_7p5": (0.583, 0.01)})
+    expect(v[2], "YN", {"peak_1_2Hz_HP": 3.7453, "f_1_2Hz_HP": (1.6, HZ), "frac_lower_above_7p5": (0.522, 0.01)})
     expect(v[3], "YN", {"peak_1_2Hz_HP": 3.0056, "f_1_2Hz_HP": (1.7, HZ)})
 
 
 def test_C6_2_bounce_acceleration_resonant_peak_lower_response_above_not_slightly_larger():
     """C6.2 "considerably lower resonant peak" reproduced in three readings (-17 %, -27 %, -69 %),
     departs from C6.2 with the equilibrium sizing at Y = 0.025 m (-3 %). "Slightly larger in
-    2.5-10 Hz" departs from C6.2 in every reading: at 0.025 m the HP vehicle is lower at most points
-    (down to -14 % / -27 %), at 0.05 m up to twice the conventional near the wheel resonances."""
+    2.5-10 Hz" departs from C6.2 in every reading: at 0.025 m the HP vehicle is lower at half the
+    points (down to -20 % / -31 %), at 0.05 m up to twice the conventional near the wheel
+    resonances."""
     v = freq(C6.C6_2)
-    expect(v[0], "NN", {"peak_HP": 4.7947, "peak_conv": 4.9570, "min_d_2p5_10": (-0.140, 0.01)})
+    expect(v[0], "NN", {"peak_HP": 4.7947, "peak_conv": 4.9570, "min_d_2p5_10": (-0.2025, 0.01)})
     expect(v[1], "YN", {"peak_HP": 7.9115, "f_HP": (2.3, HZ), "peak_conv": 9.5444, "f_conv": (2.1, HZ)})
-    expect(v[2], "YN", {"peak_HP": 3.6402, "min_d_2p5_10": (-0.267, 0.01)})
+    expect(v[2], "YN", {"peak_HP": 3.6402, "min_d_2p5_10": (-0.3055, 0.01)})
     expect(v[3], "YN", {"peak_HP": 2.9885, "peak_conv": 9.5444})
 
 
@@ -84,7 +85,7 @@ def test_C6_3_peak_pitch_transmissibility_0_3_to_1_3_rad_per_m_not_0_2_and_1_9()
     fore-aft asymmetry; conventional peaks 0.337 rad/m (Y = 0.025 m) and 1.255 rad/m (0.05 m, on
     the stops), HP 0.293 / 1.302 (equilibrium) and 0.589 / 0.346 (thesis_A5), against the
     thesis's 1.9 and 0.2 rad/m. The HP peak is lower than the conventional one in two readings
-    (reproduced there); HP is lower at higher frequency at only 33-56 % of the points from 2.5 Hz."""
+    (reproduced there); HP is lower at higher frequency at only 38-59 % of the points from 2.5 Hz."""
     v = freq(C6.C6_3)
     expect(v[0], "NNYN", {"peak_HP": 0.29331, "f_HP": (1.9, HZ), "peak_conv": 0.33672, "f_conv": (1.7, HZ)})
     expect(v[1], "NNNN", {"peak_HP": 1.3024, "peak_conv": 1.2547})
@@ -92,26 +93,28 @@ def test_C6_3_peak_pitch_transmissibility_0_3_to_1_3_rad_per_m_not_0_2_and_1_9()
     expect(v[3], "NNYN", {"peak_HP": 0.34558, "peak_conv": 1.2547})
 
 
-def test_C6_4_pitch_acceleration_near_wheel_resonance_larger_with_HP_only_thesis_sizing_large_amplitude():
-    """C6.4 reproduced only with the thesis_A5 sizing at Y = 0.05 m (+6 %); departs from C6.4 in
-    the other three readings: HP 14-16 % lower than the conventional's 939 (0.025 m) / 593 (0.05 m)
-    rad/s^2/m at 12-12.5 Hz. The peaks come from aperiodic responses on the arm stops."""
+def test_C6_4_pitch_acceleration_near_wheel_resonance_larger_with_HP_by_1_to_6_percent():
+    """C6.4 reproduced in all four readings, marginally: the HP peak in 9-14 Hz is 1-2 % above the
+    conventional's 939 (Y = 0.025 m) and 1-6 % above its 593 (0.05 m) rad/s^2/m. The peaks come
+    from aperiodic responses with the middle stations' arms on their stops (N20), the envelope of
+    the last 10 s, and lie at different grid frequencies (11.75-12.5 Hz)."""
     v = freq(C6.C6_4)
-    expect(v[0], "N", {"peak_HP": 788.1, "peak_conv": 939.0, "f_conv": (12.0, HZ)}, rel=APERIODIC)
-    expect(v[1], "N", {"peak_HP": 504.8, "peak_conv": 592.7}, rel=APERIODIC)
-    expect(v[2], "N", {"peak_HP": 803.1}, rel=APERIODIC)
+    expect(v[0], "Y", {"peak_HP": 952.7, "f_HP": (12.25, HZ), "peak_conv": 939.0, "f_conv": (12.0, HZ)}, rel=APERIODIC)
+    expect(v[1], "Y", {"peak_HP": 600.6, "f_HP": (11.75, HZ), "peak_conv": 592.7}, rel=APERIODIC)
+    expect(v[2], "Y", {"peak_HP": 953.7}, rel=APERIODIC)
     expect(v[3], "Y", {"peak_HP": 627.7, "peak_conv": 592.7}, rel=APERIODIC)
 
 
 def test_C6_5_wheel_resonances_in_9_14_Hz_eliminated_at_wheels_1_and_5_wheel_3_hull_peak_stays():
     """C6.5 reproduced for the wheel resonances in 9-14 Hz (conventional wheels 1 / 3 / 5 peak at
-    11.5 / 12.0 / 10.5 Hz), for HP removing the wheel 1 and 5 peaks (0.51-0.77 against 1.69-1.77)
+    11.25-11.5 / 12.25 / 10.75-11.25 Hz), for HP removing the wheel 1 and 5 peaks (0.51-0.79
+    against 1.69-1.79)
     and for wheel 3 keeping its wheel-resonance peak. "HP nearly removes the wheel 3 hull-resonance
     peak" is reproduced only with the thesis_A5 sizing at 0.05 m (1.36 vs 5.43); departs from C6.5
     in the other readings (1.68 vs 1.44, 4.56 vs 5.43, 1.48 vs 1.44)."""
     v = freq(C6.C6_5)
-    expect(v[0], "YYYN", {"wheel3_hull_HP": 1.6790, "wheel3_hull_conv": 1.4355, "conv_wheel1_f": (11.5, HZ), "conv_wheel3_f": (12.0, HZ), "conv_wheel5_f": (10.5, HZ)})
-    expect(v[0], "YYYN", {"HP_wheel1_peak": 0.653, "conv_wheel1_peak": 1.771, "HP_wheel3_peak": 7.37, "conv_wheel3_peak": 7.71}, rel=APERIODIC)
+    expect(v[0], "YYYN", {"wheel3_hull_HP": 1.6790, "wheel3_hull_conv": 1.4355, "conv_wheel1_f": (11.5, HZ), "conv_wheel3_f": (12.25, HZ), "conv_wheel5_f": (10.75, HZ)})
+    expect(v[0], "YYYN", {"HP_wheel1_peak": 0.681, "conv_wheel1_peak": 1.771, "HP_wheel3_peak": 7.90, "conv_wheel3_peak": 8.98}, rel=APERIODIC)
     expect(v[1], "YYYN", {"wheel3_hull_HP": 4.555, "wheel3_hull_conv": 5.434}, rel=APERIODIC)
     expect(v[2], "YYYN", {"wheel3_hull_HP": 1.4844, "wheel3_hull_conv": 1.4355})
     expect(v[3], "YYYY", {"wheel3_hull_HP": 1.3562, "wheel3_hull_conv": 5.434}, rel=APERIODIC)
