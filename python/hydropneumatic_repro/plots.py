@@ -123,11 +123,20 @@ def spectrum_plot(df, kind):
 
 
 def vehicle_sweep_plot(curves, column, ylabel):
+    """Transmissibility curves; points without a periodic steady state (the envelope of their
+    last 10 s, see vehicle._harmonic_task) are marked with an x."""
     fig, ax = plt.subplots(figsize=(7.5, 4.4))
+    marked = False
     for label, df, style, color in curves:
         ax.plot(df["f"], df[column], style, color=color, label=label, lw=1.3)
+        if "converged" in df:
+            u = ~df["converged"].astype(bool)
+            if u.any():
+                ax.plot(df["f"][u], df[column][u], "x", color=color, ms=4, label=None if marked else "no periodic steady state (envelope)")
+                marked = True
     _freq_axes(ax, ylabel)
-    ax.legend(fontsize=8)
+    ax.set_yscale("log")
+    ax.legend(fontsize=7)
     return fig
 
 

@@ -28,7 +28,7 @@ from . import isolator, vehicle
 from .figures import CAPTIONS
 from .linearization import Linearization
 from .params import static_state
-from .qualifiers import RULES
+from .qualifiers import RULES, VEH_HULL, VEH_WHEEL
 
 FIG_CLAIMS_5 = {
     "5.1": ["C5.1", "C5.2"], "5.2": ["C5.3"], "5.3": ["C5.4"], "5.4": ["C5.4"], "5.5": ["C5.5"], "5.6": ["C5.5"],
@@ -253,7 +253,7 @@ def figures_chapter6(d: dict, figs) -> dict[str, str]:
 def vehicle_peak_table(sw, key) -> pd.DataFrame:
     rows = []
     for (c, Y), df in sw.items():
-        for lo, hi, band in ((0.5, 3.0, "hull (0.5-3 Hz)"), (7.0, 16.0, "wheel (7-16 Hz)")):
+        for lo, hi, band in ((*VEH_HULL, f"hull ({VEH_HULL[0]}-{VEH_HULL[1]} Hz)"), (*VEH_WHEEL, f"wheel ({VEH_WHEEL[0]:g}-{VEH_WHEEL[1]:g} Hz)")):
             b = df[(df["f"] >= lo) & (df["f"] <= hi)]
             if len(b):
                 i = b[key].idxmax()
@@ -358,6 +358,61 @@ def numbers_html(d5: dict, d6: dict | None) -> str:
     return out
 
 
+def _md(df: pd.DataFrame) -> str:
+    head = "| " + " | ".join(str(c) for c in df.columns) + " |"
+    sep = "| " + " | ".join("---" for _ in df.columns) + " |"
+    body = ["| " + " | ".join(fmt(v) for v in row) + " |" for _, row in df.iterrows()]
+    return "\n".join([head, sep, *body]) + "\n"
+
+
+def numbers_markdown(d5: dict, d6: dict | None) -> str:
+    """The numbers issue 4 asks for, as Markdown tables (docs/reproduction.md quotes them)."""
+    st, sf = d5["static_analytic"], d5["static_fmu"]
+    out = ["### Isolator: static state (Table 2.1)\n",
+           f"P3φ = {st.P3 / 1e6:.4f} MPa (FMU at rest {sf.get('strut.p_gas', float('nan')) / 1e6:.4f} MPa), "
+           f"V3φ = {st.V3 * 1e3:.4f} l (FMU {sf.get('strut.V_gas', float('nan')) * 1e3:.4f} l), static deflection z_s1 = {st.z_s1 * 1000:.3f} mm, "
+           f"K_lin = {st.K_lin:.1f} N/m ({st.f_n:.3f} Hz), C_v = {st.C_v:.2f} N s²/m².\n"]
+    rt = resonance_table(d5["sweeps"], list(X.VARIANTS))
+    out.append("### Isolator: resonances and peak transmissibilities (Z = 0.05 m)\n")
+    out.append(_md(rt[["variant", "f_DTR_compression", "peak_DTR_compression", "f_DTR_expansion", "peak_DTR_expansion", "peak_ACTR_compression", "peak_ACTR_expansion", "DTR_c_10Hz", "DTR_e_10Hz", "unconverged"]]))
+    lin = d5["lin"]
+    i = lin["DTR"].idxmax()
+    out.append(f"\nLinearized (Ch. 3.4): peak DTR = ACTR {lin.loc[i, 'DTR']:.3f} at {lin.loc[i, 'f']:.3f} Hz (K_eq {lin.loc[i, 'K_eq']:.0f} N/m, C_eq {lin.loc[i, 'C_eq']:.0f} N s/m).\n")
+    out.append("### Isolator: shock peaks (|Z| = 0.10 m, ν = 15)\n")
+    out.append(_md(X.shock_table(d5["shocks"])[["kind", "direction", "variant", "peak_SDR", "peak_SAR", "settling_time"]]))
+    ps = d5["pshocks"]
+    out.append("\nParametric variants (shock peaks):\n")
+    out.append(_md(ps[["kind", "direction", "variant", "peak_SDR", "peak_SAR", "settling_time"]]))
+    b = d5["beta"]
+    out.append("\nBulk-modulus spectra (β/β₀; ∞ = incompressible):\n")
+    out.append(_md(b[["kind", "direction", "beta_ratio", "peak_SDR", "peak_SAR", "settling_time"]]))
+    if d6:
+        rows = []
+        for (c, Y), df in d6["sweeps"].items():
+            r = {"configuration": VEH_LABELS[c], "Y (m)": Y}
+            for key, band, name in (("bounce", VEH_HULL, "bounce"), ("bounce_acceleration", VEH_HULL, "bounce acc."), ("pitch", VEH_HULL, "pitch (rad/m)"),
+                                    ("pitch_acceleration", VEH_WHEEL, "pitch acc. (rad/s²/m)"), ("wheel1", VEH_WHEEL, "wheel 1"), ("wheel3", VEH_WHEEL, "wheel 3"), ("wheel5", VEH_WHEEL, "wheel 5")):
+                bb = df[(df["f"] >= band[0]) & (df["f"] <= band[1])]
+                k = bb[key].idxmax()
+                r[name] = f"{df.loc[k, key]:.3g} @ {df.loc[k, 'f']:.3g} Hz"
+            r["aperiodic points"] = int((~df["converged"].astype(bool)).sum())
+            rows.append(r)
+        out.append("\n### Vehicle: resonances and peak transmissibilities (hull band 0.5-3 Hz, wheel band 9-14 Hz)\n")
+        out.append(_md(pd.DataFrame(rows)))
+        rows = []
+        for (c, r_B, v), bump in d6["bumps"].items():
+            q = bump.ratios()
+            rows.append({"configuration": VEH_LABELS[c], "v_x": v, "r_B": r_B, "bounce (m)": q["bounce_peak"], "bounce / r_B": q["bounce_ratio"], "bounce acc. (m/s²)": q["bounce_acceleration_peak"],
+                         "pitch (rad)": q["pitch_peak"], "pitch / r_B (rad/m)": q["pitch_ratio"], "pitch acc. (rad/s²)": q["pitch_acceleration_peak"],
+                         "wheel 1 / r_B": q["wheel1_ratio"], "wheel 3 / r_B": q["wheel3_ratio"], "wheel 5 / r_B": q["wheel5_ratio"],
+                         "t_peak wheel 1 (s)": q["wheel1_t_peak"], "t_peak wheel 5 (s)": q["wheel5_t_peak"],
+                         "settling bounce / pitch / wheel 1 / wheel 5 (s)": f"{q['bounce_settling']:.2f} / {q['pitch_settling']:.2f} / {q['wheel1_settling']:.2f} / {q['wheel5_settling']:.2f}",
+                         "max arm rotation (rad)": q["max_arm_rotation"]})
+        out.append("\n### Vehicle: bump matrix (x_o = 2.5 m, 6 s)\n")
+        out.append(_md(pd.DataFrame(rows)))
+    return "\n".join(out)
+
+
 def write_html(out: Path, d5, v5, extra5, figs, d6, v6, extra6, note6, timer: Timer, meta: dict) -> Path:
     from .claims6 import CLAIMS as CLAIMS6
 
@@ -432,6 +487,7 @@ def build(out: Path, dist: Path | None = None, cache_dir: Path | None = None, qu
     summary = {cid: [dict(reading=v.reading, status=v.status, detail=v.detail, parts=v.parts, numbers=v.numbers) for v in vs] for cid, vs in allv.items()}
     (out / "verdicts.json").write_text(json.dumps(summary, indent=1))
     (out / "verdicts.md").write_text(verdicts_markdown(allv), encoding="utf-8")
+    (out / "numbers.md").write_text(numbers_markdown(d5, d6), encoding="utf-8")
     shutdown()
     print(f"[reproduce] wrote {path} in {timer.total:.1f} s ({meta['cache']})", file=sys.stderr)
     return path
