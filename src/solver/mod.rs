@@ -333,21 +333,19 @@ pub(crate) fn pow_fast(x: f64, p: f64) -> f64 {
     }
     let u = (m - 1.0) / (m + 1.0);
     let u2 = u * u;
-    let ln_m = 2.0 * u * (1.0 + u2 * (1.0 / 3.0 + u2 * (0.2 + u2 * (1.0 / 7.0 + u2 / 9.0))));
+    const L: [f64; 5] = [1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / 7.0, 1.0 / 9.0];
+    let ln_m = 2.0 * u * (L[0] + u2 * (L[1] + u2 * (L[2] + u2 * (L[3] + u2 * L[4]))));
     let y = p * (e as f64 * LN_2 + ln_m);
     if !(y.abs() < 700.0) {
         return y.exp();
     }
-    // e^y = 2^k e^r, |r| ≤ ln2/2.
-    let k = (y * LOG2_E).round();
-    let r = y - k * LN_2;
-    let er = 1.0
-        + r * (1.0
-            + r / 2.0
-                * (1.0
-                    + r / 3.0
-                        * (1.0 + r / 4.0 * (1.0 + r / 5.0 * (1.0 + r / 6.0 * (1.0 + r / 7.0))))));
-    er * f64::from_bits(((k as i64 + 1023) as u64) << 52)
+    // e^y = 2^k e^r, |r| ≤ ln2/2 (truncating conversion: `round` is a libm call on baseline
+    // x86-64).
+    let k = (y * LOG2_E + if y >= 0.0 { 0.5 } else { -0.5 }) as i64;
+    let r = y - k as f64 * LN_2;
+    const C: [f64; 8] = [1.0, 1.0, 1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0];
+    let er = C[0] + r * (C[1] + r * (C[2] + r * (C[3] + r * (C[4] + r * (C[5] + r * (C[6] + r * C[7]))))));
+    er * f64::from_bits(((k + 1023) as u64) << 52)
 }
 
 /// Smallest step allowed at time `t`.

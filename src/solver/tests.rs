@@ -280,3 +280,14 @@ fn invalid_requests_are_rejected() {
     st.integrate_to(&Forced, &s, 1.0).unwrap();
     assert_eq!(st.stats.steps, 0);
 }
+
+#[test]
+fn controller_power_is_accurate_enough() {
+    for &x in &[1e-12, 3.7e-5, 0.01, 0.5, 0.99, 1.0, 1.7, 42.0, 1e9] {
+        for &p in &[0.17, 0.04, 0.25, 0.5] {
+            let (a, b) = (pow_fast(x, p), x.powf(p));
+            assert!((a / b - 1.0).abs() < 1e-6, "{x}^{p}: {a} vs {b}");
+        }
+    }
+    assert_eq!(pow_fast(0.0, 0.25), 0.0);
+}
