@@ -137,5 +137,64 @@ fn bench_strut(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_isolator, bench_strut);
+/// Steady-state displacement transmissibility (N10) of the incompressible isolator at `f` Hz:
+/// periods of 200 samples until DTR_compression and DTR_expansion change by < 2e-5.
+fn dtr(iso: &Isolator, f: f64, s: &Settings) -> (f64, f64, usize) {
+    let z = 0.05;
+    let exc = Excitation::Harmonic { z, f, t_0: 0.0 };
+    let sys = Isolator1Dof::new(iso, &exc);
+    let mut st = SolverState::new(0.0, [0.0; 2]);
+    let period = 1.0 / f;
+    let mut prev = (f64::NAN, f64::NAN);
+    for k in 0..2000 {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for j in 1..=200 {
+            st.integrate_to(&sys, s, (k as f64 + j as f64 / 200.0) * period)
+                .unwrap();
+            lo = lo.min(st.y[0]);
+            hi = hi.max(st.y[0]);
+        }
+        let cur = (-lo / z, hi / z);
+        if (cur.0 - prev.0).abs() < 2e-5 && (cur.1 - prev.1).abs() < 2e-5 {
+            return (cur.0, cur.1, k + 1);
+        }
+        prev = cur;
+    }
+    (prev.0, prev.1, 2000)
+}
+
+fn bench_sweep(c: &mut Criterion) {
+    let inc = isolator(Fluid::Incompressible, Spring::Hydropneumatic);
+    let s = Settings {
+        method: Method::DormandPrince,
+        rtol: 1e-6,
+        same_system: true,
+        ..Settings::default()
+    };
+    let freqs: Vec<f64> = (0..40)
+        .map(|i| 0.1 * 100f64.powf(i as f64 / 39.0))
+        .collect();
+    let sweep = || freqs.iter().map(|&f| dtr(&inc, f, &s)).collect::<Vec<_>>();
+    let mut g = c.benchmark_group("dtr_sweep");
+    g.sample_size(10);
+    g.bench_function("incompressible_40_frequencies_0.1_to_10_Hz", |b| {
+        b.iter(sweep)
+    });
+    g.finish();
+    let t0 = Instant::now();
+    let res = sweep();
+    let wall = t0.elapsed();
+    let periods: usize = res.iter().map(|r| r.2).sum();
+    let (k, peak) = res
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |b, (k, r)| if r.1 > b.1 { (k, r.1) } else { b });
+    println!(
+        "THROUGHPUT DTR sweep: 40 frequencies 0.1-10 Hz to steady state in {:.1} ms ({periods} periods); peak DTR_expansion {peak:.3} at {:.3} Hz",
+        wall.as_secs_f64() * 1e3,
+        freqs[k]
+    );
+}
+
+criterion_group!(benches, bench_isolator, bench_strut, bench_sweep);
 criterion_main!(benches);
