@@ -209,6 +209,9 @@ impl Model for Isolator {
         }
         let excitation = excitation_from(values)?;
         let mut settings = solver_settings!(gen, values, experiment, iso.is_compressible())?;
+        if iso.is_compressible() {
+            crate::models::strut::warn_rk4_stability(&iso.strut, &settings, log);
+        }
         settings.same_system = excitation.is_some();
         let t0 = experiment.start_time;
         let state = if iso.is_compressible() {

@@ -266,6 +266,22 @@ pub(crate) fn get_solver<const N: usize>(
         .ok_or_else(|| ModelError::error("serialized FMU state is corrupted (integrator state)"))
 }
 
+/// RK4 with a step beyond the compressible strut's stability limit makes the chamber pressures
+/// chatter near flow reversals (the instability is bounded by the turbulent law, so it does not
+/// diverge but is wrong): say so up front.
+pub(crate) fn warn_rk4_stability(strut: &StrutPhysics, settings: &Settings, log: &mut dyn Log) {
+    let limit = strut.rk4_stability_limit();
+    if settings.method == Method::Rk4 && settings.h_rk4 > limit {
+        log.warning(&format!(
+            "solver.method = rk4 with solver.h_rk4 = {} s exceeds the explicit stability limit {limit:.3e} s of the \
+             compressible strut (pressure equalisation through the laminar orifice): the chamber pressures will \
+             chatter near flow reversals and the results can be wrong by percents; use solver.method = adaptive \
+             (a stiff Rosenbrock method) or solver.h_rk4 < {limit:.3e} s",
+            settings.h_rk4
+        ));
+    }
+}
+
 /// Message of a failed integration, naming the physical condition.
 pub(crate) fn solve_error(e: SolveError<DomainError>) -> ModelError {
     match e {

@@ -567,6 +567,19 @@ impl Strut {
         Ok(())
     }
 
+    /// Largest step (s) with which classical RK4 stays stable on the compressible strut: its
+    /// fastest mode is the pressure equalisation through the laminar orifice,
+    /// λ = −β G (1/V_1 + 1/V_2) with G = dQ/dΔp below Δp_t, and RK4's real stability interval
+    /// is |h λ| ≤ 2.785. (The floating piston's oscillation, ω² = β A_fp²/(V_2 M_fp), allows
+    /// larger steps.)
+    pub fn rk4_stability_limit(&self) -> f64 {
+        let p = &self.params;
+        let g = self.orifice.flow_slope(0.0);
+        let lam = p.beta * g * (1.0 / p.v_1 + 1.0 / p.v_2);
+        let omega = (p.beta * self.a_fp * self.a_fp / (p.v_2 * p.m_fp)).sqrt();
+        (2.785 / lam).min(2.828 / omega)
+    }
+
     /// Error scales of the floating piston's travel (m) and velocity (m/s) consistent with a
     /// pressure scale P3φ through the piston-on-oil oscillator (stiffness K_f = β A_fp²/V_2,
     /// mass M_fp): A_fp P3φ/K_f and A_fp P3φ/sqrt(K_f M_fp) (see docs/integrators.md).
@@ -840,6 +853,24 @@ mod tests {
             // Compare with the flow scale A_p v.
             assert!(dm.abs() < 1e-9 * (0.006 * v).abs(), "dm/dt = {dm}");
         }
+    }
+
+    #[test]
+    fn rk4_stability_limit_of_the_laminar_orifice() {
+        let p = StrutParams {
+            fluid: Fluid::Compressible,
+            ..Default::default()
+        };
+        let s = Strut::new(&p, 4905.0).unwrap().0;
+        // G = K_o/sqrt(10 Pa) = 1.606e-6 m³/(s Pa); λ = 1.374e9·G·(2/1.2e-3) = 3.68e6 /s.
+        let g = 4.0 * 0.8 * 3.17e-5 * (2.0f64 / 797.68).sqrt() / 10f64.sqrt();
+        let lam = 1.374e9 * g * 2.0 / 1.2e-3;
+        assert!(
+            (s.rk4_stability_limit() - 2.785 / lam).abs() < 1e-12,
+            "{}",
+            s.rk4_stability_limit()
+        );
+        assert!((s.rk4_stability_limit() - 7.57e-7).abs() < 1e-8);
     }
 
     #[test]

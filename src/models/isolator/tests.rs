@@ -224,3 +224,50 @@ fn invalid_excitation_parameters_are_named() {
     let e = Isolator::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
     assert!(e.message.contains("parameter M = 0"), "{}", e.message);
 }
+
+#[test]
+fn rk4_beyond_the_compressible_stability_limit_warns() {
+    use crate::model::LogCategory;
+    let z_p_at_2s = |method: i32, h_rk4: f64, log: &mut Capture| {
+        let mut v = values();
+        v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::COMPRESSIBLE;
+        v.integers[gen::integer::SOLVER_METHOD] = method;
+        v.reals[gen::real::SOLVER_H_RK4] = h_rk4;
+        let mut m = Isolator::initialize(&v, &experiment(), log).unwrap();
+        let ders = vec![0.0; v.reals.len()];
+        for k in 0..200 {
+            let t = k as f64 * 0.01;
+            let inputs = InputSignal {
+                t_c: t,
+                reals: &v.reals.clone(),
+                ders: &ders,
+            };
+            m.do_step(t, 0.01, &v.clone(), &inputs, &mut Capture::default())
+                .unwrap();
+        }
+        m.outputs(&mut v);
+        v.reals[gen::real::Z_P]
+    };
+    use gen::enums::solver_method::{ADAPTIVE, RK4};
+    let reference = z_p_at_2s(ADAPTIVE, 1e-4, &mut Capture::default());
+    // The default h_rk4 = 0.1 ms is far beyond the laminar orifice's limit (7.6e-7 s): the
+    // chamber pressures chatter and z_p is percent-wrong. The warning says so.
+    let mut log = Capture::default();
+    let coarse = z_p_at_2s(RK4, 1e-4, &mut log);
+    assert!(
+        log.0
+            .iter()
+            .any(|(c, s)| *c == LogCategory::Warning && s.contains("stability limit")),
+        "{:?}",
+        log.0
+    );
+    assert!(
+        (coarse - reference).abs() > 0.01 * reference.abs(),
+        "{coarse} vs {reference}"
+    );
+    // Within the limit: no warning, and RK4 agrees with the adaptive method.
+    let mut log = Capture::default();
+    let fine = z_p_at_2s(RK4, 5e-7, &mut log);
+    assert!(log.0.is_empty(), "{:?}", log.0);
+    assert!((fine - reference).abs() < 1e-6, "{fine} vs {reference}");
+}
