@@ -157,8 +157,10 @@ pub fn api() -> &'static Api {
     API.get_or_init(Api::load)
 }
 
-/// The registered models.
+/// The registered models. Fails loudly when there are none: every per-model test would
+/// otherwise pass without testing anything.
 pub fn models() -> &'static [Entry] {
+    assert!(!MODELS.is_empty(), "hydropneumatic::models::MODELS is empty: no FMU to test");
     MODELS
 }
 
