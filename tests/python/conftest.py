@@ -11,7 +11,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 DIST = pathlib.Path(os.environ.get("HYDROPNEUMATIC_DIST", ROOT / "dist"))
 
 #: Every FMU the project ships.
-IDENTIFIERS = ("HydropneumaticStrut", "HydropneumaticIsolator")
+IDENTIFIERS = ("HydropneumaticStrut", "HydropneumaticIsolator", "TrackedVehicle")
 
 
 def fmu_path(identifier: str) -> pathlib.Path:

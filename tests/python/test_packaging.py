@@ -52,6 +52,35 @@ INTERFACE = {
 }
 
 
+def _stations(*patterns: str) -> list:
+    return [p.format(i=i) for p in patterns for i in range(1, 6)]
+
+
+#: The public interface of issue 3; `strut.F_static` is the static strut force of the chosen
+#: sizing (a calculated parameter).
+INTERFACE["TrackedVehicle"] = [
+    "hull.M_h", "hull.J_h", "hull.L_cg", "hull.H_cg", "hull.H_s",
+    *_stations("station[{i}].L", "station[{i}].L_s", "wheel[{i}].m_w", "station[{i}].kind"),
+    "arm.R", "arm.r_s", "arm.theta_o", "arm.lambda", "arm.zeta",
+    "track.L_sp", "track.L_ID", "track.K_w", "track.K_p", "track.mu_s", "track.mu_w", "track.mu_ID",
+    "torsion_bar.K_t", "torsion_bar.K_t_stop", "torsion_bar.theta_b",
+    "damper.C_bleed_compression", "damper.C_bleed_extension", "damper.C_blowoff_compression",
+    "damper.C_blowoff_extension", "damper.v_break",
+    *[n for n in STRUT_SHARED if n.startswith("solver.") or n in (
+        "strut.A_p", "strut.alpha", "strut.M_fp", "strut.rho", "strut.n_orifices", "strut.C_d",
+        "strut.A_o", "strut.F_f", "strut.F_cf", "strut.dv_p", "strut.P_g1", "strut.V_g1",
+        "strut.gamma", "strut.P_at", "strut.K_s", "strut.d_1", "strut.d_2", "strut.fluid",
+        "strut.beta", "strut.V_1", "strut.V_2", "strut.dp_laminar")],
+    "strut.sizing", "strut.F_static",
+    "terrain.kind", "terrain.r_B", "terrain.x_o", "terrain.Y", "terrain.f",
+    "v_x", *_stations("y_R[{i}]", "station[{i}].u_orifice"),
+    "y_h", "v_h", "a_h", "phi_h", "omega_h", "alpha_h", "x",
+    *_stations("wheel[{i}].y", "wheel[{i}].v", "wheel[{i}].y_R", "station[{i}].theta",
+               "station[{i}].s", "station[{i}].F", "station[{i}].p_gas", "station[{i}].p_1",
+               "station[{i}].p_2", "station[{i}].Q_orifice", "station[{i}].cavitation"),
+]
+
+
 def test_fmpy_validation_finds_no_problem(fmu):
     assert validate_fmu(str(fmu)) == []
 
@@ -81,7 +110,7 @@ def test_archive_holds_exactly_the_fmu_files(fmu):
     assert names == {"modelDescription.xml", binary_name(identifier), "documentation/index.html"}
 
 
-def test_model_description_declares_the_interface_of_issue_2(fmu):
+def test_model_description_declares_the_public_interface(fmu):
     md = read_model_description(str(fmu))
     names = [v.name for v in md.modelVariables]
     assert sorted(names) == sorted(INTERFACE[fmu.stem])
@@ -118,8 +147,10 @@ def test_model_structure_lists_every_output(fmu):
     structure = root.find("ModelStructure")
     listed = [int(u.get("index")) for u in structure.find("Outputs").findall("Unknown")]
     initial = [int(u.get("index")) for u in structure.find("InitialUnknowns").findall("Unknown")]
+    calculated = [i + 1 for i, v in enumerate(variables) if v.get("causality") == "calculatedParameter"]
     assert listed == outputs
-    assert initial == outputs  # every output is initial="calculated"; no calculatedParameter
+    # Every output is initial="calculated"; calculated parameters are initial unknowns too.
+    assert initial == sorted(outputs + calculated)
 
 
 def defined_symbols(library: pathlib.Path) -> set:
