@@ -410,12 +410,22 @@ impl Model for Strut {
         }
         let settings =
             solver_settings!(gen, values, experiment, params.fluid == Fluid::Compressible)?;
+        if params.fluid == Fluid::Compressible {
+            warn_rk4_stability(&strut, &settings, log);
+        }
         let r = &values.reals;
         let u = [r[gen::real::S], r[gen::real::V], r[gen::real::A]];
+        // Compressible: the internal state starts consistent with the initial motion.
+        let x0 = match params.fluid {
+            Fluid::Compressible => strut.compressible_start_state(u[0], u[1]).map_err(|e| {
+                ModelError::error(format!("at the initial inputs (s = {} m): {e}", u[0]))
+            })?,
+            Fluid::Incompressible => strut.compressible_static_state(),
+        };
         let mut m = Strut {
             strut,
             settings,
-            fluid_state: SolverState::new(experiment.start_time, strut.compressible_static_state()),
+            fluid_state: SolverState::new(experiment.start_time, x0),
             held: HeldInputs {
                 raw: u,
                 end: u,

@@ -505,6 +505,29 @@ impl Strut {
         [0.0, 0.0, self.stat.p_3phi, self.stat.p_3phi]
     }
 
+    /// Internal state of a compressible strut whose motion starts at compression `s` with rate
+    /// `v`: the floating piston follows the main piston kinematically (z_fp = α s,
+    /// v_fp = α v, as the constraint 2.25 would have it) and both chambers are at the gas
+    /// pressure, the orifice flow not yet established (what a base-excited strut starting from
+    /// rest sees at a velocity jump). The static state for s = v = 0.
+    pub fn compressible_start_state(&self, s: f64, v: f64) -> Result<[f64; 4], DomainError> {
+        let alpha = self.params.alpha;
+        let v_gas = self.gas.volume(alpha * s);
+        if !(v_gas > 0.0) {
+            return Err(if v_gas.is_nan() {
+                DomainError::NonFinite
+            } else {
+                DomainError::GasVolume { v_gas }
+            });
+        }
+        let p = if s == 0.0 {
+            self.stat.p_3phi
+        } else {
+            self.gas.pressure(v_gas)
+        };
+        Ok([alpha * s, alpha * v, p, p])
+    }
+
     /// Time derivative `dx` of the compressible strut's internal state x = (z_fp, v_fp, p_1, p_2)
     /// (m, m/s, Pa, Pa) at compression `s`, rate `v` and cylinder acceleration `a_cyl`:
     ///

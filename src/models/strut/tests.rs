@@ -259,3 +259,35 @@ fn compressible_state_round_trips() {
     bad.push(0);
     assert!(b.read_state(&bad).is_err());
 }
+
+#[test]
+fn compressible_starts_consistent_with_the_initial_motion_and_warns_about_rk4() {
+    use gen::real as r;
+    let mut v = values();
+    v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::COMPRESSIBLE;
+    v.reals[r::S] = 0.02;
+    v.reals[r::V] = 0.3;
+    let m = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    let mut out = v.clone();
+    m.outputs(&mut out);
+    // Floating piston at α s, both chambers at the gas pressure there: no orifice force yet.
+    let inc = m.strut.incompressible(0.02, 0.3, 0.0, 0.0).unwrap();
+    assert_eq!(out.reals[r::STRUT_Z_FP], 0.02);
+    assert_eq!(out.reals[r::STRUT_P_1], inc.p_gas);
+    assert_eq!(out.reals[r::STRUT_F_DAMPING], 0.0);
+    // RK4 with the default 0.1 ms step on the compressible fluid: a warning naming the limit.
+    v.integers[gen::integer::SOLVER_METHOD] = gen::enums::solver_method::RK4;
+    let mut log = Capture::default();
+    Strut::initialize(&v, &experiment(), &mut log).unwrap();
+    assert!(
+        log.0
+            .iter()
+            .any(|(c, s)| *c == LogCategory::Warning && s.contains("solver.h_rk4")),
+        "{:?}",
+        log.0
+    );
+    // Beyond the gas column at the start: an error naming the gas volume.
+    v.reals[r::S] = 0.3;
+    let e = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.message.contains("gas volume"), "{}", e.message);
+}

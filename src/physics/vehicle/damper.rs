@@ -56,7 +56,8 @@ impl Damper {
             if v <= self.v_break {
                 self.c_bleed_compression * v
             } else {
-                self.c_bleed_compression * self.v_break + self.c_blowoff_compression * (v - self.v_break)
+                self.c_bleed_compression * self.v_break
+                    + self.c_blowoff_compression * (v - self.v_break)
             }
         } else if v >= -self.v_break {
             self.c_bleed_extension * v

@@ -15,7 +15,7 @@ use crate::physics::strut::{DomainError, StrutOutputs, StrutParams};
 use super::damper::Damper;
 use super::geometry::{yw, Kinematics, VehicleGeometry, N_DOF, N_STATIONS, PHI, YH};
 use super::hp_station::{static_force, HpStation, Sizing};
-use super::mass_matrix::{Inertia, Mat7, MassMatrix};
+use super::mass_matrix::{Inertia, MassMatrix, Mat7};
 use super::station::{Conventional, StationKind};
 use super::stiffness::{Mode, StationRates};
 use super::torsion_bar::TorsionBar;
@@ -165,10 +165,14 @@ impl Vehicle {
         let mut offset = N_MECH;
         for (i, kind) in p.kinds.iter().enumerate() {
             stations.push(match kind {
-                StationKind::TorsionBar => StationModel::Conventional(Conventional { bar: p.torsion_bar, damper: None }),
-                StationKind::TorsionBarDamper => {
-                    StationModel::Conventional(Conventional { bar: p.torsion_bar, damper: Some(p.damper) })
-                }
+                StationKind::TorsionBar => StationModel::Conventional(Conventional {
+                    bar: p.torsion_bar,
+                    damper: None,
+                }),
+                StationKind::TorsionBarDamper => StationModel::Conventional(Conventional {
+                    bar: p.torsion_bar,
+                    damper: Some(p.damper),
+                }),
                 StationKind::Hydropneumatic => {
                     let st = hp.expect("built above");
                     m_axial[i] = st.axial_inertia();
@@ -180,7 +184,17 @@ impl Vehicle {
         }
         let mass = MassMatrix::new(&kin, &p.inertia, &m_axial)?;
         let stations: [StationModel; N_STATIONS] = stations.try_into().expect("five stations");
-        Ok((Vehicle { kin, mass, track, stations, f_static, n_states: offset }, warnings))
+        Ok((
+            Vehicle {
+                kin,
+                mass,
+                track,
+                stations,
+                f_static,
+                n_states: offset,
+            },
+            warnings,
+        ))
     }
 
     /// Total length of the state vector.
@@ -254,7 +268,13 @@ impl Vehicle {
 
     /// Right-hand side dy/dt at terrain elevations `y_r` and orifice factors `u`.
     #[inline]
-    pub fn rhs(&self, y: &[f64], y_r: &[f64; N_STATIONS], u: &[f64; N_STATIONS], dy: &mut [f64]) -> Result<(), StationDomainError> {
+    pub fn rhs(
+        &self,
+        y: &[f64],
+        y_r: &[f64; N_STATIONS],
+        u: &[f64; N_STATIONS],
+        dy: &mut [f64],
+    ) -> Result<(), StationDomainError> {
         let f = self.forces(y, y_r, u, dy)?;
         dy[..N_DOF].copy_from_slice(&y[N_DOF..N_MECH]);
         self.solve(&f, &mut dy[N_DOF..N_MECH]);
@@ -279,7 +299,13 @@ impl Vehicle {
             let s = k.delta.eval(yh, ph, ywi);
             let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
             let rho = k.rho.eval(yh, ph, ywi);
-            let mut out = StationState { theta: k.theta.eval(yh, ph, ywi), rho, s, v, ..Default::default() };
+            let mut out = StationState {
+                theta: k.theta.eval(yh, ph, ywi),
+                rho,
+                s,
+                v,
+                ..Default::default()
+            };
             match model {
                 StationModel::Conventional(c) => {
                     out.torque = c.bar.torque(rho);
@@ -356,24 +382,45 @@ mod tests {
     fn frequencies_in_bands(v: &Vehicle, label: &str) -> Vec<(f64, bool)> {
         let modes = v.modes();
         for m in &modes {
-            eprintln!("{label}: {:8.3} Hz  hull share {:.3}", m.frequency, m.hull_share);
+            eprintln!(
+                "{label}: {:8.3} Hz  hull share {:.3}",
+                m.frequency, m.hull_share
+            );
         }
         // Two hull modes (bounce, pitch) in 1–2 Hz (Ch. 6.3, [34]); five wheel modes in 9–14 Hz (C6.5).
         let hull: Vec<_> = modes.iter().filter(|m| m.hull_share > 0.5).collect();
         let wheel: Vec<_> = modes.iter().filter(|m| m.hull_share <= 0.5).collect();
         assert_eq!(hull.len(), 2, "{label}");
         assert_eq!(wheel.len(), 5, "{label}");
-        assert!(hull.iter().all(|m| (1.0..2.0).contains(&m.frequency)), "{label}: hull modes");
-        assert!(wheel.iter().all(|m| (9.0..14.0).contains(&m.frequency)), "{label}: wheel modes");
-        modes.iter().map(|m| (m.frequency, m.hull_share > 0.5)).collect()
+        assert!(
+            hull.iter().all(|m| (1.0..2.0).contains(&m.frequency)),
+            "{label}: hull modes"
+        );
+        assert!(
+            wheel.iter().all(|m| (9.0..14.0).contains(&m.frequency)),
+            "{label}: wheel modes"
+        );
+        modes
+            .iter()
+            .map(|m| (m.frequency, m.hull_share > 0.5))
+            .collect()
     }
 
     #[test]
     fn natural_frequencies_in_the_thesis_bands() {
-        let conv = frequencies_in_bands(&build(&VehicleParams::thesis(StationKind::CONVENTIONAL)), "conventional");
+        let conv = frequencies_in_bands(
+            &build(&VehicleParams::thesis(StationKind::CONVENTIONAL)),
+            "conventional",
+        );
         // Pitch 1.464 Hz, bounce 1.743 Hz (documented in docs/vehicle-model.md).
-        assert!((conv[0].0 - 1.464).abs() < 5e-3 && (conv[1].0 - 1.743).abs() < 5e-3, "{conv:?}");
-        let hp = frequencies_in_bands(&build(&VehicleParams::thesis(StationKind::HYDROPNEUMATIC)), "hydropneumatic");
+        assert!(
+            (conv[0].0 - 1.464).abs() < 5e-3 && (conv[1].0 - 1.743).abs() < 5e-3,
+            "{conv:?}"
+        );
+        let hp = frequencies_in_bands(
+            &build(&VehicleParams::thesis(StationKind::HYDROPNEUMATIC)),
+            "hydropneumatic",
+        );
         let mut p = VehicleParams::thesis(StationKind::HYDROPNEUMATIC);
         p.sizing = Sizing::ThesisA5;
         let a5 = frequencies_in_bands(&build(&p), "hydropneumatic thesis_A5");
@@ -386,22 +433,54 @@ mod tests {
     fn strut_sizing_follows_note_n17() {
         let v = build(&VehicleParams::thesis(StationKind::HYDROPNEUMATIC));
         assert!((v.f_static - 19_896.6).abs() < 0.1, "{}", v.f_static);
-        let StationModel::Hydropneumatic(st, _) = &v.stations[0] else { panic!() };
-        assert!((st.strut.stat.p_3phi - 1.7594e6).abs() < 100.0, "{}", st.strut.stat.p_3phi);
-        assert!((st.strut.stat.v_3phi - 0.8332e-3).abs() < 1e-7, "{}", st.strut.stat.v_3phi);
-        assert!((st.static_rate() - 425.7e3).abs() < 100.0, "{}", st.static_rate());
+        let StationModel::Hydropneumatic(st, _) = &v.stations[0] else {
+            panic!()
+        };
+        assert!(
+            (st.strut.stat.p_3phi - 1.7594e6).abs() < 100.0,
+            "{}",
+            st.strut.stat.p_3phi
+        );
+        assert!(
+            (st.strut.stat.v_3phi - 0.8332e-3).abs() < 1e-7,
+            "{}",
+            st.strut.stat.v_3phi
+        );
+        assert!(
+            (st.static_rate() - 425.7e3).abs() < 100.0,
+            "{}",
+            st.static_rate()
+        );
         let mut p = VehicleParams::thesis(StationKind::HYDROPNEUMATIC);
         p.sizing = Sizing::ThesisA5;
         let v = build(&p);
         assert!((v.f_static - 9_023.0).abs() < 1.0, "{}", v.f_static);
-        let StationModel::Hydropneumatic(st, _) = &v.stations[4] else { panic!() };
-        assert!((st.strut.stat.p_3phi - 0.8532e6).abs() < 200.0, "{}", st.strut.stat.p_3phi);
-        assert!((st.static_rate() - 123.1e3).abs() < 100.0, "{}", st.static_rate());
+        let StationModel::Hydropneumatic(st, _) = &v.stations[4] else {
+            panic!()
+        };
+        assert!(
+            (st.strut.stat.p_3phi - 0.8532e6).abs() < 200.0,
+            "{}",
+            st.strut.stat.p_3phi
+        );
+        assert!(
+            (st.static_rate() - 123.1e3).abs() < 100.0,
+            "{}",
+            st.static_rate()
+        );
     }
 
     #[test]
     fn at_rest_on_flat_ground_nothing_accelerates() {
-        let mixes = [[D, T, T, T, D], [H, T, T, T, H], [T; 5], [D; 5], [H; 5], [H, D, T, D, H], [T, H, D, H, T]];
+        let mixes = [
+            [D, T, T, T, D],
+            [H, T, T, T, H],
+            [T; 5],
+            [D; 5],
+            [H; 5],
+            [H, D, T, D, H],
+            [T, H, D, H, T],
+        ];
         for fluid in [Fluid::Incompressible, Fluid::Compressible] {
             for kinds in mixes {
                 let mut p = VehicleParams::thesis(kinds);
@@ -430,7 +509,10 @@ mod tests {
         // d/dt(T + U) = q̇ᵀ(M q̈ + ∂U/∂q) = 0 for the undamped vehicle at any state, including
         // states on the arm stops: checks that the forces are the gradient of the energy.
         let v = build(&VehicleParams::thesis([T; 5]));
-        let y: Vec<f64> = [0.05, -0.03, 0.12, -0.02, 0.01, 0.2, -0.1, 0.3, 0.1, -0.5, 0.2, 0.4, -0.3, 0.1].to_vec();
+        let y: Vec<f64> = [
+            0.05, -0.03, 0.12, -0.02, 0.01, 0.2, -0.1, 0.3, 0.1, -0.5, 0.2, 0.4, -0.3, 0.1,
+        ]
+        .to_vec();
         let mut dy = vec![0.0; 14];
         v.rhs(&y, &[0.0; 5], &OPEN, &mut dy).unwrap();
         let h = 1e-6;
@@ -447,25 +529,51 @@ mod tests {
         assert!(st.iter().any(|s| s.rho.abs() > 0.401), "{st:?}");
     }
 
-    fn run<const N: usize>(v: &Vehicle, terrain: &Terrain, y0: &[f64], v_x: f64, t_end: f64, rtol: f64, h_comm: f64) -> Vec<(f64, Vec<f64>)>
+    fn run<const N: usize>(
+        v: &Vehicle,
+        terrain: &Terrain,
+        y0: &[f64],
+        v_x: f64,
+        t_end: f64,
+        rtol: f64,
+        h_comm: f64,
+    ) -> Vec<(f64, Vec<f64>)>
     where
         nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
     {
         let mut y = [0.0; N];
         y[..y0.len()].copy_from_slice(y0);
         let mut s = SolverState::new(0.0, y);
-        let settings = Settings { method: Method::DormandPrince, rtol, h_max: 0.01, ..Settings::default() };
+        let settings = Settings {
+            method: Method::DormandPrince,
+            rtol,
+            h_max: 0.01,
+            ..Settings::default()
+        };
         let n = (t_end / h_comm).round() as usize;
         let mut out = vec![(0.0, y0.to_vec())];
         for k in 0..n {
             let t = k as f64 * h_comm;
-            let drive = Drive { t_c: t, x_c: v_x * t, v_c: v_x, a_c: 0.0 };
+            let drive = Drive {
+                t_c: t,
+                x_c: v_x * t,
+                v_c: v_x,
+                a_c: 0.0,
+            };
             let breaks = match terrain {
                 Terrain::Bump(b) => drive.crossing_times(h_comm, &b.event_distances()),
                 _ => Vec::new(),
             };
-            let ode = VehicleOde { vehicle: v, terrain, drive, road: RoadInput::FLAT, orifice: OrificeInput::OPEN, breaks: &breaks };
-            s.integrate_to(&ode, &settings, (k + 1) as f64 * h_comm).unwrap();
+            let ode = VehicleOde {
+                vehicle: v,
+                terrain,
+                drive,
+                road: RoadInput::FLAT,
+                orifice: OrificeInput::OPEN,
+                breaks: &breaks,
+            };
+            s.integrate_to(&ode, &settings, (k + 1) as f64 * h_comm)
+                .unwrap();
             out.push(((k + 1) as f64 * h_comm, s.y[..v.n_states()].to_vec()));
         }
         out
@@ -485,7 +593,10 @@ mod tests {
         let mut worst: f64 = 0.0;
         for (_, y) in &traj {
             let (_, st) = v.evaluate(y, &[0.0; 5], &OPEN).unwrap();
-            assert!(st.iter().all(|s| s.rho.abs() < 0.401), "left the linear range");
+            assert!(
+                st.iter().all(|s| s.rho.abs() < 0.401),
+                "left the linear range"
+            );
             worst = worst.max((v.energy(y, &[0.0; 5]) - e0).abs() / e0);
         }
         assert!(worst < 1e-6, "relative energy drift {worst:e}");
@@ -507,12 +618,23 @@ mod tests {
         };
         let delay = first_contact(4) - first_contact(0);
         let expect = (p.geometry.l[4] - p.geometry.l[0]) / v_x;
-        assert!((delay - expect).abs() <= 1.001e-3, "delay {delay} vs {expect}");
+        assert!(
+            (delay - expect).abs() <= 1.001e-3,
+            "delay {delay} vs {expect}"
+        );
         // Each wheel's response peaks after its own bump centre, wheel 5 about the spacing later.
-        let peak = |i: usize| traj.iter().max_by(|a, b| a.1[2 + i].total_cmp(&b.1[2 + i])).unwrap().0;
+        let peak = |i: usize| {
+            traj.iter()
+                .max_by(|a, b| a.1[2 + i].total_cmp(&b.1[2 + i]))
+                .unwrap()
+                .0
+        };
         let (p1, p5) = (peak(0), peak(4));
         assert!((p1 - x_o / v_x).abs() < 0.05, "wheel 1 peak at {p1}");
-        assert!(((p5 - p1) - expect).abs() < 0.05, "wheel 5 peak {p5} vs wheel 1 {p1}");
+        assert!(
+            ((p5 - p1) - expect).abs() < 0.05,
+            "wheel 5 peak {p5} vs wheel 1 {p1}"
+        );
     }
 
     #[test]
@@ -532,18 +654,38 @@ mod tests {
         let mut y = [0.0; N_MAX];
         y[..com.n_states()].copy_from_slice(&com.static_state());
         let mut s = SolverState::new(0.0, y);
-        let settings = Settings { method: Method::Rosenbrock, rtol: 1e-7, h_max: 0.01, ..Settings::default() };
+        let settings = Settings {
+            method: Method::Rosenbrock,
+            rtol: 1e-7,
+            h_max: 0.01,
+            ..Settings::default()
+        };
         let mut worst: f64 = 0.0;
         let peak = a.iter().map(|(_, y)| y[2].abs()).fold(0.0, f64::max);
         for k in 0..600 {
             let t = k as f64 * 1e-3;
-            let drive = Drive { t_c: t, x_c: 4.17 * t, v_c: 4.17, a_c: 0.0 };
+            let drive = Drive {
+                t_c: t,
+                x_c: 4.17 * t,
+                v_c: 4.17,
+                a_c: 0.0,
+            };
             let breaks = drive.crossing_times(1e-3, &bump.event_distances());
-            let ode = VehicleOde { vehicle: &com, terrain: &terrain, drive, road: RoadInput::FLAT, orifice: OrificeInput::OPEN, breaks: &breaks };
+            let ode = VehicleOde {
+                vehicle: &com,
+                terrain: &terrain,
+                drive,
+                road: RoadInput::FLAT,
+                orifice: OrificeInput::OPEN,
+                breaks: &breaks,
+            };
             s.integrate_to(&ode, &settings, t + 1e-3).unwrap();
             worst = worst.max((s.y[2] - a[k + 1].1[2]).abs());
         }
         assert!(peak > 0.05, "wheel 1 peak {peak}");
-        assert!(worst < 0.005 * peak, "compressible vs incompressible wheel 1: {worst} of {peak}");
+        assert!(
+            worst < 0.005 * peak,
+            "compressible vs incompressible wheel 1: {worst} of {peak}"
+        );
     }
 }

@@ -21,7 +21,11 @@ pub struct OrificeInput {
 }
 
 impl OrificeInput {
-    pub const OPEN: OrificeInput = OrificeInput { t_c: 0.0, u: [1.0; N_STATIONS], du: [0.0; N_STATIONS] };
+    pub const OPEN: OrificeInput = OrificeInput {
+        t_c: 0.0,
+        u: [1.0; N_STATIONS],
+        du: [0.0; N_STATIONS],
+    };
 
     #[inline]
     pub fn at(&self, t: f64) -> [f64; N_STATIONS] {
@@ -48,7 +52,8 @@ impl VehicleOde<'_> {
     /// Terrain under the wheels at `t`.
     #[inline]
     pub fn elevations(&self, t: f64) -> [f64; N_STATIONS] {
-        self.terrain.elevations(t, self.drive.distance(t), &self.road)
+        self.terrain
+            .elevations(t, self.drive.distance(t), &self.road)
     }
 
     /// Absolute-tolerance scales into `s`: 1 cm, 0.01 rad, 0.1 m/s, 0.1 rad/s; strut internal

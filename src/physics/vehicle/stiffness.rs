@@ -8,7 +8,7 @@
 use nalgebra::SymmetricEigen;
 
 use super::geometry::{Kinematics, N_DOF, N_STATIONS, PHI, YH};
-use super::mass_matrix::{add_rank1, Mat7, MassMatrix, Vec7};
+use super::mass_matrix::{add_rank1, MassMatrix, Mat7, Vec7};
 use super::track::Track;
 
 /// Linear rates of one station about static: torsional (N m/rad, on ρ) and axial (N/m, on δ).
@@ -43,7 +43,9 @@ pub struct Mode {
 /// Natural frequencies and shapes, ascending.
 pub fn modes(mass: &MassMatrix, k: &Mat7) -> Vec<Mode> {
     let l = mass.chol.l();
-    let l_inv = l.try_inverse().expect("Cholesky factor of a positive definite matrix is invertible");
+    let l_inv = l
+        .try_inverse()
+        .expect("Cholesky factor of a positive definite matrix is invertible");
     let a = &l_inv * k * l_inv.transpose();
     let a = 0.5 * (&a + a.transpose());
     let eig = SymmetricEigen::new(a);
@@ -54,7 +56,11 @@ pub fn modes(mass: &MassMatrix, k: &Mat7) -> Vec<Mode> {
             let mv = mass.m * shape;
             let total = shape.dot(&mv);
             let hull = shape[YH] * mv[YH] + shape[PHI] * mv[PHI];
-            Mode { frequency: w2.sqrt() / (2.0 * std::f64::consts::PI), shape, hull_share: hull / total }
+            Mode {
+                frequency: w2.sqrt() / (2.0 * std::f64::consts::PI),
+                shape,
+                hull_share: hull / total,
+            }
         })
         .collect();
     out.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));

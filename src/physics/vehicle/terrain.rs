@@ -118,7 +118,11 @@ pub struct RoadInput {
 }
 
 impl RoadInput {
-    pub const FLAT: RoadInput = RoadInput { t_c: 0.0, y: [0.0; N_STATIONS], dy: [0.0; N_STATIONS] };
+    pub const FLAT: RoadInput = RoadInput {
+        t_c: 0.0,
+        y: [0.0; N_STATIONS],
+        dy: [0.0; N_STATIONS],
+    };
 
     #[inline]
     pub fn at(&self, t: f64) -> [f64; N_STATIONS] {
@@ -248,21 +252,39 @@ mod tests {
 
     #[test]
     fn crossing_times_for_constant_and_varying_speed() {
-        let dr = Drive { t_c: 1.0, x_c: 2.0, v_c: 4.17, a_c: 0.0 };
+        let dr = Drive {
+            t_c: 1.0,
+            x_c: 2.0,
+            v_c: 4.17,
+            a_c: 0.0,
+        };
         let t = dr.crossing_times(0.2, &[2.5, 2.0, 10.0]);
         assert_eq!(t.len(), 1);
         assert!((t[0] - (1.0 + 0.5 / 4.17)).abs() < 1e-15);
-        let dr = Drive { t_c: 0.0, x_c: 0.0, v_c: 1.0, a_c: 2.0 };
+        let dr = Drive {
+            t_c: 0.0,
+            x_c: 0.0,
+            v_c: 1.0,
+            a_c: 2.0,
+        };
         // x = τ + τ² = 0.75 at τ = 0.5.
         let t = dr.crossing_times(1.0, &[0.75]);
         assert_eq!(t.len(), 1);
         assert!((t[0] - 0.5).abs() < 1e-15);
         assert!((dr.distance(t[0]) - 0.75).abs() < 1e-15);
         // Decelerating through a mark and back: two crossings.
-        let dr = Drive { t_c: 0.0, x_c: 0.0, v_c: 1.0, a_c: -2.0 };
+        let dr = Drive {
+            t_c: 0.0,
+            x_c: 0.0,
+            v_c: 1.0,
+            a_c: -2.0,
+        };
         let t = dr.crossing_times(1.0, &[0.1875]);
         assert_eq!(t.len(), 2, "{t:?}");
-        assert!((t[0] - 0.25).abs() < 1e-14 && (t[1] - 0.75).abs() < 1e-14, "{t:?}");
+        assert!(
+            (t[0] - 0.25).abs() < 1e-14 && (t[1] - 0.75).abs() < 1e-14,
+            "{t:?}"
+        );
     }
 
     #[test]
