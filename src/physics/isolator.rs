@@ -283,6 +283,38 @@ impl<B: BaseMotion> OdeSystem<6> for IsolatorCompressible<'_, B> {
         let (zf, vf) = st.fp_error_scales();
         [Z_SCALE, V_SCALE, zf, vf, p, p]
     }
+    fn jacobian(&self, t: f64, y: &[f64; 6], jac: &mut [[f64; 6]; 6]) -> bool {
+        let b = self.base.at(t);
+        let st = &self.iso.strut;
+        let (s, v) = (b.z - y[0], b.v - y[1]);
+        let x = [y[2], y[3] + b.v, y[4], y[5]];
+        let Ok((dx, ds, dv)) = st.compressible_partials(s, v, &x) else {
+            return false; // let the differences find the domain edge
+        };
+        *jac = [[0.0; 6]; 6];
+        let p = &st.params;
+        let inv_m = 1.0 / self.iso.m;
+        // ż_p = v_p; v̇_p = (A_p (p_1 − P3φ) + F_c(v) + F_s(s))/M with s = z_o − z_p, v = ż_o − v_p.
+        jac[0][1] = 1.0;
+        let fc_slope = if p.f_f > 0.0 && v.abs() < p.dv_p {
+            p.f_f / p.dv_p
+        } else {
+            0.0
+        };
+        let fs_slope = if s > p.d_1 || s < -p.d_2 { p.k_s } else { 0.0 };
+        jac[1][0] = -fs_slope * inv_m;
+        jac[1][1] = -fc_slope * inv_m;
+        jac[1][4] = p.a_p * inv_m;
+        // The strut's internal rows: x = (y2, y3 + ż_o, y4, y5), ∂s/∂z_p = ∂v/∂v_p = −1.
+        for i in 0..4 {
+            for j in 0..4 {
+                jac[2 + i][2 + j] = dx[i][j];
+            }
+            jac[2 + i][0] = -ds[i];
+            jac[2 + i][1] = -dv[i];
+        }
+        true
+    }
     #[inline]
     fn step_limit(&self, t: f64, y: &[f64; 6], dy: &[f64; 6]) -> f64 {
         let b = self.base.at(t);

@@ -613,6 +613,60 @@ impl Strut {
         (f / k_f, f / (k_f * p.m_fp).sqrt())
     }
 
+    /// Partial derivatives of [`Strut::compressible_rates`] (cylinder acceleration 0): `dx[i][j]`
+    /// = ∂ẋ_i/∂x_j for x = (z_fp, v_fp, p_1, p_2), and `ds[i]`, `dv[i]` = ∂ẋ_i/∂s, ∂ẋ_i/∂v.
+    /// For the Rosenbrock method's Jacobian (six evaluations fewer per step than differences).
+    #[allow(clippy::type_complexity)]
+    pub fn compressible_partials(
+        &self,
+        s: f64,
+        v: f64,
+        x: &[f64; 4],
+    ) -> Result<([[f64; 4]; 4], [f64; 4], [f64; 4]), DomainError> {
+        let p = &self.params;
+        let [z_fp, v_fp, p_1, p_2] = *x;
+        let mut rates = [0.0; 4];
+        self.compressible_rates(s, v, 0.0, x, &mut rates)?;
+        let v_gas = self.gas.volume(z_fp);
+        let p_gas = self.gas.pressure(v_gas);
+        let v_i = p.v_1 - p.a_p * s;
+        let v_ii = p.v_2 + self.a_fp * z_fp;
+        let mut dx = [[0.0; 4]; 4];
+        let (mut ds, mut dv) = ([0.0; 4], [0.0; 4]);
+        // ż_fp = v_fp
+        dx[0][1] = 1.0;
+        // v̇_fp = (A_fp (p_2 − P3(z_fp)) − F_cf(v_fp))/M_fp, dP3/dz_fp = γ P3 A_fp/V3
+        let fcf_slope = if p.f_cf > 0.0 && v_fp.abs() < p.dv_p {
+            p.f_cf / p.dv_p
+        } else {
+            0.0
+        };
+        dx[1][0] = -self.a_fp * p.gamma * p_gas * self.a_fp / v_gas / p.m_fp;
+        dx[1][1] = -fcf_slope / p.m_fp;
+        dx[1][3] = self.a_fp / p.m_fp;
+        // Orifice terms: q_1 leaves chamber I, q_2 enters chamber II (N6).
+        let dp = p_1 - p_2;
+        let q = self.orifice.flow(dp);
+        let g = self.orifice.flow_slope(dp);
+        let inv_r = (dp.abs() / p.beta).exp(); // ρ_up/ρ_down ≥ 1
+        let (dq1, dq2) = if dp >= 0.0 {
+            (g, (g + q / p.beta) * inv_r)
+        } else {
+            ((g - q / p.beta) * inv_r, g)
+        };
+        // ṗ_1 = β/V_I (A_p v − q_1), V_I = V_1 − A_p s
+        dx[2][2] = -p.beta / v_i * dq1;
+        dx[2][3] = p.beta / v_i * dq1;
+        ds[2] = rates[2] * p.a_p / v_i;
+        dv[2] = p.beta / v_i * p.a_p;
+        // ṗ_2 = β/V_II (q_2 − A_fp v_fp), V_II = V_2 + A_fp z_fp
+        dx[3][0] = -rates[3] * self.a_fp / v_ii;
+        dx[3][1] = -p.beta / v_ii * self.a_fp;
+        dx[3][2] = p.beta / v_ii * dq2;
+        dx[3][3] = -p.beta / v_ii * dq2;
+        Ok((dx, ds, dv))
+    }
+
     /// Dynamic force (total − static) of the compressible strut on the main-piston mount, N:
     /// A_p (p_1 − P3φ) + F_c(v) + F_s(s) (eq. 2.40, first equation; N1).
     #[inline]
@@ -875,6 +929,54 @@ mod tests {
                 / (2.0 * h);
             // Compare with the flow scale A_p v.
             assert!(dm.abs() < 1e-9 * (0.006 * v).abs(), "dm/dt = {dm}");
+        }
+    }
+
+    #[test]
+    fn compressible_partials_match_differences() {
+        let p = StrutParams {
+            fluid: Fluid::Compressible,
+            f_cf: 20.0,
+            ..Default::default()
+        };
+        let st = Strut::new(&p, 4905.0).unwrap().0;
+        for &(s, v, x) in &[
+            (0.01, 0.3, [0.008, 0.25, 1.3e6, 1.1e6]),
+            (-0.02, -0.4, [-0.015, -0.3, 0.4e6, 0.9e6]),
+            (0.0, 0.01, [0.0, 0.0005, 918_804.0, 918_800.0]), // laminar, in the friction band
+        ] {
+            let (dx, ds, dv) = st.compressible_partials(s, v, &x).unwrap();
+            let f = |s: f64, v: f64, x: &[f64; 4]| {
+                let mut d = [0.0; 4];
+                st.compressible_rates(s, v, 0.0, x, &mut d).unwrap();
+                d
+            };
+            let h = [1e-9, 1e-9, 1e-4, 1e-4];
+            for j in 0..4 {
+                let (mut xp, mut xm) = (x, x);
+                xp[j] += h[j];
+                xm[j] -= h[j];
+                let (fp, fm) = (f(s, v, &xp), f(s, v, &xm));
+                for i in 0..4 {
+                    let fd = (fp[i] - fm[i]) / (2.0 * h[j]);
+                    assert!(
+                        (fd - dx[i][j]).abs() <= 1e-5 * fd.abs().max(1.0),
+                        "∂{i}/∂{j}: {} vs {fd}",
+                        dx[i][j]
+                    );
+                }
+            }
+            for (k, (hs, hv)) in [(1e-9, 0.0), (0.0, 1e-9)].into_iter().enumerate() {
+                let (fp, fm) = (f(s + hs, v + hv, &x), f(s - hs, v - hv, &x));
+                for i in 0..4 {
+                    let fd = (fp[i] - fm[i]) / (2.0 * (hs + hv));
+                    let an = if k == 0 { ds[i] } else { dv[i] };
+                    assert!(
+                        (fd - an).abs() <= 1e-5 * fd.abs().max(1.0),
+                        "∂{i}/∂(s,v)[{k}]: {an} vs {fd}"
+                    );
+                }
+            }
         }
     }
 

@@ -62,6 +62,16 @@ impl<M: StrutMotion> OdeSystem<4> for CompressibleStrutOde<'_, M> {
     fn scales(&self) -> [f64; 4] {
         Self::scales_of(self.strut)
     }
+    fn jacobian(&self, t: f64, x: &[f64; 4], jac: &mut [[f64; 4]; 4]) -> bool {
+        let (s, v, _) = self.motion.at(t);
+        match self.strut.compressible_partials(s, v, x) {
+            Ok((dx, _, _)) => {
+                *jac = dx;
+                true
+            }
+            Err(_) => false,
+        }
+    }
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
         self.motion.next_breakpoint(t)
     }

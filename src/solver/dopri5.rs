@@ -143,7 +143,7 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
         if h < h_min(t) {
             return Err(match last_error {
                 Some(error) => SolveError::Domain { t, error },
-                None => SolveError::StepSizeUnderflow { t, h },
+                None => super::underflow(sys, t, &y, h),
             });
         }
         let rem = seg.end - t;

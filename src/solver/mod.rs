@@ -50,6 +50,12 @@ pub trait OdeSystem<const N: usize> {
         }
     }
 
+    /// Analytic Jacobian ∂f/∂y at (t, y) into `jac[i][j] = ∂f_i/∂y_j`, if the system has one
+    /// (`true`); the Rosenbrock method otherwise takes forward differences (N evaluations).
+    fn jacobian(&self, _t: f64, _y: &[f64; N], _jac: &mut [[f64; N]; N]) -> bool {
+        false
+    }
+
     /// Longest step the system advises from (t, y) with derivative `dy`: a prediction of the
     /// time to the next kink of f in y (a friction band edge, a stop contact), so that a step
     /// does not straddle it unseen (error estimators can be fooled by a kink near a step's
@@ -343,9 +349,35 @@ pub(crate) fn pow_fast(x: f64, p: f64) -> f64 {
     // x86-64).
     let k = (y * LOG2_E + if y >= 0.0 { 0.5 } else { -0.5 }) as i64;
     let r = y - k as f64 * LN_2;
-    const C: [f64; 8] = [1.0, 1.0, 1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0];
-    let er = C[0] + r * (C[1] + r * (C[2] + r * (C[3] + r * (C[4] + r * (C[5] + r * (C[6] + r * C[7]))))));
+    const C: [f64; 8] = [
+        1.0,
+        1.0,
+        1.0 / 2.0,
+        1.0 / 6.0,
+        1.0 / 24.0,
+        1.0 / 120.0,
+        1.0 / 720.0,
+        1.0 / 5040.0,
+    ];
+    let er = C[0]
+        + r * (C[1] + r * (C[2] + r * (C[3] + r * (C[4] + r * (C[5] + r * (C[6] + r * C[7]))))));
     er * f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// The step size collapsed at (t, y): when the system leaves its domain just ahead (a
+/// prescribed motion driving it out, say), report that instead of the bare underflow.
+pub(crate) fn underflow<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+) -> SolveError<S::Error> {
+    let mut d = [0.0; N];
+    let probe = 1e-9 * t.abs().max(1.0);
+    match sys.rhs(t + probe, y, &mut d) {
+        Err(error) => SolveError::Domain { t, error },
+        Ok(()) => SolveError::StepSizeUnderflow { t, h },
+    }
 }
 
 /// Smallest step allowed at time `t`.

@@ -100,26 +100,36 @@ where
                 h = super::dopri5::initial_step(sys, t, &y, &f0, &scales, rtol, h_max, &seg, 4.0);
                 st.stats.rhs_evals += 1;
             }
-            // Forward-difference Jacobian, column by column.
-            for j in 0..N {
-                let dj = 1e-8 * y[j].abs().max(scales[j]);
-                let mut yp = y;
-                yp[j] += dj;
-                let dj = yp[j] - y[j];
-                let ok = sys.rhs(t, &yp, &mut fa).is_ok();
-                let (dj, ok) = if ok {
-                    (dj, true)
-                } else {
-                    // One-sided the other way (at a domain edge).
-                    yp[j] = y[j] - dj;
-                    (-dj, sys.rhs(t, &yp, &mut fa).is_ok())
-                };
-                if !ok {
-                    return Err(SolveError::StepSizeUnderflow { t, h: dj });
-                }
+            let mut analytic = [[0.0; N]; N];
+            if sys.jacobian(t, &y, &mut analytic) {
                 for i in 0..N {
-                    jac[(i, j)] = (fa[i] - f0[i]) / dj;
+                    for j in 0..N {
+                        jac[(i, j)] = analytic[i][j];
+                    }
                 }
+            } else {
+                // Forward-difference Jacobian, column by column.
+                for j in 0..N {
+                    let dj = 1e-8 * y[j].abs().max(scales[j]);
+                    let mut yp = y;
+                    yp[j] += dj;
+                    let dj = yp[j] - y[j];
+                    let ok = sys.rhs(t, &yp, &mut fa).is_ok();
+                    let (dj, ok) = if ok {
+                        (dj, true)
+                    } else {
+                        // One-sided the other way (at a domain edge).
+                        yp[j] = y[j] - dj;
+                        (-dj, sys.rhs(t, &yp, &mut fa).is_ok())
+                    };
+                    if !ok {
+                        return Err(SolveError::StepSizeUnderflow { t, h: dj });
+                    }
+                    for i in 0..N {
+                        jac[(i, j)] = (fa[i] - f0[i]) / dj;
+                    }
+                }
+                st.stats.rhs_evals += N as u64;
             }
             // ∂f/∂t, kept inside the segment.
             let dt = (1e-8 * t.abs().max(1.0))
@@ -132,7 +142,7 @@ where
             } else {
                 f_t.fill(0.0);
             }
-            st.stats.rhs_evals += N as u64 + 2;
+            st.stats.rhs_evals += 2;
             st.stats.jacobians += 1;
             need_jac = false;
             limit = sys.step_limit(t, &y, &f0);
@@ -141,7 +151,7 @@ where
         if h < h_min(t) {
             return Err(match last_error {
                 Some(error) => SolveError::Domain { t, error },
-                None => SolveError::StepSizeUnderflow { t, h },
+                None => super::underflow(sys, t, &y, h),
             });
         }
         let rem = seg.end - t;
