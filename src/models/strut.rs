@@ -266,6 +266,22 @@ pub(crate) fn get_solver<const N: usize>(
         .ok_or_else(|| ModelError::error("serialized FMU state is corrupted (integrator state)"))
 }
 
+/// RK4 with a step beyond the compressible strut's stability limit makes the chamber pressures
+/// chatter near flow reversals (the instability is bounded by the turbulent law, so it does not
+/// diverge but is wrong): say so up front.
+pub(crate) fn warn_rk4_stability(strut: &StrutPhysics, settings: &Settings, log: &mut dyn Log) {
+    let limit = strut.rk4_stability_limit();
+    if settings.method == Method::Rk4 && settings.h_rk4 > limit {
+        log.warning(&format!(
+            "solver.method = rk4 with solver.h_rk4 = {} s exceeds the explicit stability limit {limit:.3e} s of the \
+             compressible strut (pressure equalisation through the laminar orifice): the chamber pressures will \
+             chatter near flow reversals and the results can be wrong by percents; use solver.method = adaptive \
+             (a stiff Rosenbrock method) or solver.h_rk4 < {limit:.3e} s",
+            settings.h_rk4
+        ));
+    }
+}
+
 /// Message of a failed integration, naming the physical condition.
 pub(crate) fn solve_error(e: SolveError<DomainError>) -> ModelError {
     match e {
@@ -394,12 +410,22 @@ impl Model for Strut {
         }
         let settings =
             solver_settings!(gen, values, experiment, params.fluid == Fluid::Compressible)?;
+        if params.fluid == Fluid::Compressible {
+            warn_rk4_stability(&strut, &settings, log);
+        }
         let r = &values.reals;
         let u = [r[gen::real::S], r[gen::real::V], r[gen::real::A]];
+        // Compressible: the internal state starts consistent with the initial motion.
+        let x0 = match params.fluid {
+            Fluid::Compressible => strut.compressible_start_state(u[0], u[1]).map_err(|e| {
+                ModelError::error(format!("at the initial inputs (s = {} m): {e}", u[0]))
+            })?,
+            Fluid::Incompressible => strut.compressible_static_state(),
+        };
         let mut m = Strut {
             strut,
             settings,
-            fluid_state: SolverState::new(experiment.start_time, strut.compressible_static_state()),
+            fluid_state: SolverState::new(experiment.start_time, x0),
             held: HeldInputs {
                 raw: u,
                 end: u,

@@ -50,6 +50,12 @@ pub trait OdeSystem<const N: usize> {
         }
     }
 
+    /// Analytic Jacobian ∂f/∂y at (t, y) into `jac[i][j] = ∂f_i/∂y_j`, if the system has one
+    /// (`true`); the Rosenbrock method otherwise takes forward differences (N evaluations).
+    fn jacobian(&self, _t: f64, _y: &[f64; N], _jac: &mut [[f64; N]; N]) -> bool {
+        false
+    }
+
     /// Longest step the system advises from (t, y) with derivative `dy`: a prediction of the
     /// time to the next kink of f in y (a friction band edge, a stop contact), so that a step
     /// does not straddle it unseen (error estimators can be fooled by a kink near a step's
@@ -333,21 +339,45 @@ pub(crate) fn pow_fast(x: f64, p: f64) -> f64 {
     }
     let u = (m - 1.0) / (m + 1.0);
     let u2 = u * u;
-    let ln_m = 2.0 * u * (1.0 + u2 * (1.0 / 3.0 + u2 * (0.2 + u2 * (1.0 / 7.0 + u2 / 9.0))));
+    const L: [f64; 5] = [1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / 7.0, 1.0 / 9.0];
+    let ln_m = 2.0 * u * (L[0] + u2 * (L[1] + u2 * (L[2] + u2 * (L[3] + u2 * L[4]))));
     let y = p * (e as f64 * LN_2 + ln_m);
     if !(y.abs() < 700.0) {
         return y.exp();
     }
-    // e^y = 2^k e^r, |r| ≤ ln2/2.
-    let k = (y * LOG2_E).round();
-    let r = y - k * LN_2;
-    let er = 1.0
-        + r * (1.0
-            + r / 2.0
-                * (1.0
-                    + r / 3.0
-                        * (1.0 + r / 4.0 * (1.0 + r / 5.0 * (1.0 + r / 6.0 * (1.0 + r / 7.0))))));
-    er * f64::from_bits(((k as i64 + 1023) as u64) << 52)
+    // e^y = 2^k e^r, |r| ≤ ln2/2 (truncating conversion: `round` is a libm call on baseline
+    // x86-64).
+    let k = (y * LOG2_E + if y >= 0.0 { 0.5 } else { -0.5 }) as i64;
+    let r = y - k as f64 * LN_2;
+    const C: [f64; 8] = [
+        1.0,
+        1.0,
+        1.0 / 2.0,
+        1.0 / 6.0,
+        1.0 / 24.0,
+        1.0 / 120.0,
+        1.0 / 720.0,
+        1.0 / 5040.0,
+    ];
+    let er = C[0]
+        + r * (C[1] + r * (C[2] + r * (C[3] + r * (C[4] + r * (C[5] + r * (C[6] + r * C[7]))))));
+    er * f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// The step size collapsed at (t, y): when the system leaves its domain just ahead (a
+/// prescribed motion driving it out, say), report that instead of the bare underflow.
+pub(crate) fn underflow<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+) -> SolveError<S::Error> {
+    let mut d = [0.0; N];
+    let probe = 1e-9 * t.abs().max(1.0);
+    match sys.rhs(t + probe, y, &mut d) {
+        Err(error) => SolveError::Domain { t, error },
+        Ok(()) => SolveError::StepSizeUnderflow { t, h },
+    }
 }
 
 /// Smallest step allowed at time `t`.
