@@ -16,6 +16,7 @@ import numpy as np
 
 from .claims import Verdict, _verdict, rel
 from .qualifiers import (
+    APERIODIC_MARGIN,
     CONSIDERABLE,
     FIRST_PEAK,
     IDENTICAL,
@@ -77,6 +78,17 @@ def _peak(df, key, lo, hi):
     return float(b.loc[i, "f"]), float(b.loc[i, key])
 
 
+def _periodic(df, f) -> bool:
+    """Whether the sweep reached a periodic steady state at grid frequency ``f``."""
+    return bool(df.loc[(df["f"] - f).abs().idxmin(), "converged"])
+
+
+def _below(a, b, periodic: bool) -> bool:
+    """'a lower than b' (unqualified): strict between periodic values, beyond APERIODIC_MARGIN
+    when either is the envelope of an aperiodic run."""
+    return a < b if periodic else a < (1 - APERIODIC_MARGIN) * b
+
+
 def _unconverged(*dfs) -> int:
     return int(sum((~df["converged"].astype(bool)).sum() for df in dfs))
 
@@ -89,7 +101,7 @@ def _freq_readings(sw, fn):
                 v = fn(sw[(hp, Y)], sw[("conventional", Y)], f"{SIZING[hp]}, Y = {Y} m")
                 n = _unconverged(sw[(hp, Y)], sw[("conventional", Y)])
                 if n:
-                    v.detail += f" [{n} grid point(s) of the two sweeps without a periodic steady state: the envelope of their last 10 s]"
+                    v.detail += f" [{n} grid point(s) of the two sweeps without a periodic steady state: the envelope of their last 50 s]"
                 out.append(v)
     return out
 
@@ -105,36 +117,42 @@ def C6_1(h, c, reading):
     gc, qc = _peak(c, "bounce", *VEH_HULL)
     hb, cb = _band(h, 7.5, 99), _band(c, 7.5, 99)
     lower = hb["bounce"].to_numpy() < cb["bounce"].to_numpy()
+    okp = hb["converged"].astype(bool).to_numpy() & cb["converged"].astype(bool).to_numpy()
     parts = {"considerably lower peak in 1-2 Hz (< -10 %)": ph < (1 - CONSIDERABLE) * pc, "lower above 7.5 Hz (every grid point)": bool(np.all(lower))}
-    return _verdict("C6.1", reading, parts, {"peak_1_2Hz_HP": ph, "peak_1_2Hz_conv": pc, "f_1_2Hz_HP": fh, "f_1_2Hz_conv": fc, "peak_hull_HP": qh, "f_hull_HP": gh, "peak_hull_conv": qc, "f_hull_conv": gc, "frac_lower_above_7p5": float(np.mean(lower))},
-                    f"bounce transmissibility peak in 1-2 Hz: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}); over 0.5-3 Hz HP {qh:.3f} at {gh:.2f} Hz, conventional {qc:.3f} at {gc:.2f} Hz; above 7.5 Hz HP lower at {np.mean(lower):.0%} of the points"
+    return _verdict("C6.1", reading, parts, {"peak_1_2Hz_HP": ph, "peak_1_2Hz_conv": pc, "f_1_2Hz_HP": fh, "f_1_2Hz_conv": fc, "peak_hull_HP": qh, "f_hull_HP": gh, "peak_hull_conv": qc, "f_hull_conv": gc, "frac_lower_above_7p5": float(np.mean(lower)), "frac_lower_above_7p5_periodic": float(np.mean(lower[okp])) if okp.any() else float("nan")},
+                    f"bounce transmissibility peak in 1-2 Hz: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}); over 0.5-3 Hz HP {qh:.3f} at {gh:.2f} Hz, conventional {qc:.3f} at {gc:.2f} Hz; above 7.5 Hz HP lower at {np.mean(lower):.0%} of the points ({np.mean(lower[okp]) if okp.any() else float('nan'):.0%} of the periodic ones)"
                     + (f" (not at {_fs(hb['f'].to_numpy()[~lower])} Hz)" if not np.all(lower) else ""))
 
 
 def C6_2(h, c, reading):
     fh, ph = _peak(h, "bounce_acceleration", *VEH_HULL)
     fc, pc = _peak(c, "bounce_acceleration", *VEH_HULL)
-    bh, bc = _band(h, 2.5, 10)["bounce_acceleration"].to_numpy(), _band(c, 2.5, 10)["bounce_acceleration"].to_numpy()
+    hb, cb = _band(h, 2.5, 10), _band(c, 2.5, 10)
+    bh, bc = hb["bounce_acceleration"].to_numpy(), cb["bounce_acceleration"].to_numpy()
+    okp = hb["converged"].astype(bool).to_numpy() & cb["converged"].astype(bool).to_numpy()
     d = bh / bc - 1
     parts = {"considerably lower resonant peak (< -10 %)": ph < (1 - CONSIDERABLE) * pc, "slightly larger in 2.5-10 Hz (0 to +10 % at every grid point)": bool(np.all((d > 0) & (d < SLIGHT)))}
-    return _verdict("C6.2", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_larger_2p5_10": float(np.mean(d > 0)), "min_d_2p5_10": float(d.min()), "max_d_2p5_10": float(d.max())},
-                    f"bounce acceleration resonance: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}); 2.5-10 Hz: HP larger at {np.mean(d > 0):.0%} of the points, HP/conventional - 1 from {d.min():+.0%} to {d.max():+.0%}")
+    return _verdict("C6.2", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_larger_2p5_10": float(np.mean(d > 0)), "min_d_2p5_10": float(d.min()), "max_d_2p5_10": float(d.max()), "min_d_2p5_10_periodic": float(d[okp].min()) if okp.any() else float("nan"), "max_d_2p5_10_periodic": float(d[okp].max()) if okp.any() else float("nan")},
+                    f"bounce acceleration resonance: HP {ph:.3f} at {fh:.2f} Hz, conventional {pc:.3f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}); 2.5-10 Hz: HP larger at {np.mean(d > 0):.0%} of the points, HP/conventional - 1 from {d.min():+.0%} to {d.max():+.0%} ({d[okp].min() if okp.any() else float('nan'):+.0%} to {d[okp].max() if okp.any() else float('nan'):+.0%} at the periodic points)")
 
 
 def C6_3(h, c, reading):
     fh, ph = _peak(h, "pitch", 0.0, 99)
     fc, pc = _peak(c, "pitch", 0.0, 99)
     bh, bc = _band(h, VEH_ABOVE_HULL, 99)["pitch"].to_numpy(), _band(c, VEH_ABOVE_HULL, 99)["pitch"].to_numpy()
-    parts = {"HP peak ≈ 0.2 rad/m (± 25 %)": abs(ph - 0.2) <= READ_OFF * 0.2, "conventional peak ≈ 1.9 rad/m (± 25 %)": abs(pc - 1.9) <= READ_OFF * 1.9, "HP peak below the conventional's": ph < pc, "HP lower at higher frequency (every grid point from 2.5 Hz)": bool(np.all(bh < bc))}
-    return _verdict("C6.3", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_lower_above_hull": float(np.mean(bh < bc))},
-                    f"peak pitch transmissibility: HP {ph:.3f} rad/m at {fh:.2f} Hz, conventional {pc:.3f} rad/m at {fc:.2f} Hz (thesis: 0.2 and 1.9); HP lower at {np.mean(bh < bc):.0%} of the points from 2.5 Hz")
+    per = _periodic(h, fh) and _periodic(c, fc)
+    ok_p = (_band(h, VEH_ABOVE_HULL, 99)["converged"].astype(bool).to_numpy() & _band(c, VEH_ABOVE_HULL, 99)["converged"].astype(bool).to_numpy())
+    parts = {"HP peak ≈ 0.2 rad/m (± 25 %)": abs(ph - 0.2) <= READ_OFF * 0.2, "conventional peak ≈ 1.9 rad/m (± 25 %)": abs(pc - 1.9) <= READ_OFF * 1.9, "HP peak below the conventional's": _below(ph, pc, per), "HP lower at higher frequency (every grid point from 2.5 Hz)": bool(np.all(bh < bc))}
+    return _verdict("C6.3", reading, parts, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc, "frac_lower_above_hull": float(np.mean(bh < bc)), "frac_lower_above_hull_periodic": float(np.mean((bh < bc)[ok_p])) if ok_p.any() else float("nan")},
+                    f"peak pitch transmissibility: HP {ph:.3f} rad/m at {fh:.2f} Hz, conventional {pc:.3f} rad/m at {fc:.2f} Hz ({ph / pc - 1:+.0%}{'' if per else ', aperiodic'}; thesis: 0.2 and 1.9); HP lower at {np.mean(bh < bc):.0%} of the points from 2.5 Hz ({np.mean((bh < bc)[ok_p]) if ok_p.any() else float('nan'):.0%} of the periodic ones)")
 
 
 def C6_4(h, c, reading):
     fh, ph = _peak(h, "pitch_acceleration", *VEH_WHEEL)
     fc, pc = _peak(c, "pitch_acceleration", *VEH_WHEEL)
-    return _verdict("C6.4", reading, {"HP peak larger in the road-wheel resonance band (9-14 Hz)": ph > pc}, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc},
-                    f"pitch acceleration transmissibility peak in 9-14 Hz: HP {ph:.1f} rad/s²/m at {fh:.2f} Hz, conventional {pc:.1f} at {fc:.2f} Hz ({ph / pc - 1:+.0%})")
+    per = _periodic(h, fh) and _periodic(c, fc)
+    return _verdict("C6.4", reading, {"HP peak larger in the road-wheel resonance band (9-14 Hz)": _below(pc, ph, per)}, {"peak_HP": ph, "f_HP": fh, "peak_conv": pc, "f_conv": fc},
+                    f"pitch acceleration transmissibility peak in 9-14 Hz: HP {ph:.1f} rad/s²/m at {fh:.2f} Hz, conventional {pc:.1f} at {fc:.2f} Hz ({ph / pc - 1:+.0%}{'' if per else ': aperiodic envelopes, equal within their 10 % uncertainty' if abs(ph / pc - 1) <= APERIODIC_MARGIN else ', aperiodic'})")
 
 
 def C6_5(h, c, reading):

@@ -26,7 +26,7 @@ from tqdm.auto import tqdm
 
 from . import fmu as _fmu
 
-CACHE_VERSION = 2
+CACHE_VERSION = 3
 """Bump when a runner's output format or metric definition changes."""
 
 

@@ -124,7 +124,7 @@ def spectrum_plot(df, kind):
 
 def vehicle_sweep_plot(curves, column, ylabel):
     """Transmissibility curves; points without a periodic steady state (the envelope of their
-    last 10 s, see vehicle._harmonic_task) are marked with an x."""
+    last 50 s, see vehicle._harmonic_task) are marked with an x."""
     fig, ax = plt.subplots(figsize=(7.5, 4.4))
     marked = False
     for label, df, style, color in curves:

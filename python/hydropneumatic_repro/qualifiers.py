@@ -30,6 +30,12 @@ PEAK_REMOVED = 0.5
 """'eliminates / removes / attenuates a resonant peak' (virtually, nearly, almost): the peak falls
 below half the reference's; 'keeps its peak': at least half."""
 
+APERIODIC_MARGIN = 0.10
+"""An unqualified comparison ('lower', 'larger') of which one value is the envelope of a run
+without a periodic steady state (the vehicle near its resonances, on its stops) holds only
+beyond 10 %: such an envelope is not known closer (it moves by several per cent with the
+length of the window or any change of the integration)."""
+
 # ---- values read off a figure ---------------------------------------------------------------------
 NEAR_HZ = 0.10
 """'near / about / approximately f Hz' (a resonance): within 0.1 Hz."""
@@ -79,6 +85,7 @@ RULES = [
     ("considerably, significantly, markedly, sharply, much, strongly", f"|relative change| > {CONSIDERABLE:.0%}"),
     ("not significantly, insignificant, no significant effect", f"|relative change| < {NOT_SIGNIFICANT:.0%}"),
     ("lower, higher, faster, between, increases, decreases (unqualified)", "strict inequality"),
+    ("the same, where a value is the envelope of an aperiodic run (vehicle near resonance, on its stops)", f"holds only beyond {APERIODIC_MARGIN:.0%}"),
     ("over a wide range", f"holds at >= {SHARE_WIDE:.0%} of the grid points"),
     ("in a band (2.5-10 Hz, above 7.5 Hz, the isolation range, over the whole range)", "holds at every grid point of the band"),
     ("in a band named by its resonance (1-2 Hz, 9-14 Hz, the resonant peak)", "compares the band's peaks"),

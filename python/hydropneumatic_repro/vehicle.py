@@ -154,7 +154,7 @@ def _harmonic_task(
     tol: float,
     settle_periods: int,
     max_time: float,
-    window: float = 10.0,
+    window: float = 50.0,
 ) -> dict:
     """Steady state under in-phase harmonic terrain y_R = Y w(t) sin(2 pi f t) at all wheels.
 
@@ -168,7 +168,9 @@ def _harmonic_task(
     road-wheel and hull resonances the arms ride on their stops, beyond theta_b, and the response
     stays aperiodic) reports, instead of its last period, the largest value of each
     transmissibility over the last ``window`` seconds: the envelope of the aperiodic response,
-    with ``converged`` False.
+    with ``converged`` False. With 50 s (100-600 periods) the envelope moves by up to about 10 %
+    with the window's position (measured with runs ending at 150, 200 and 250 s), hence the
+    comparison margin qualifiers.APERIODIC_MARGIN.
     """
     inst = _fmu.instance(fmu_path)
     inst.start({**params, "terrain.kind": "input"})

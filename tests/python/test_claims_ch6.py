@@ -5,13 +5,13 @@ hydropneumatic one (3, 1, 1, 1, 3) with both strut sizings (``equilibrium``, the
 force; ``thesis_A5``, the thesis's printed A.5); harmonic terrain in phase under all wheels with
 Y = 0.025 m and 0.05 m (transmissibility = half peak-to-peak / Y after an amplitude ramp, runs up
 to 200 s; where the response never becomes periodic, because the arms of the undamped stations
-ride on their stops near the wheel resonances, the envelope of the last 10 s); semicircular bumps
+ride on their stops near the wheel resonances, the envelope of the last 50 s); semicircular bumps
 r_B = 0.2032 / 0.3048 m at 4.17 / 6.94 m/s, x_o = 2.5 m, 6 s records. Qualifiers: the fixed table
 of hydropneumatic_repro.qualifiers, the same as Chapter 5.
 
 Each test asserts every statement of its claim for every reading (``expect``: Y = reproduced,
 N = our model departs) and the measured numbers (1 % unless stated; values from aperiodic runs
-to 10 %, since they are the envelope of a response on its stops). Most of Chapter 6 is not
+to 15 %, since they are the envelope of a response on its stops). Most of Chapter 6 is not
 reproduced by the physically consistent model (MODEL-NOTES N13: the printed equations of motion
 have misprints the thesis's own simulation may have carried; N17: neither sizing gives the
 thesis's strut; N19: the thesis gives no harmonic amplitude). Every test with an N names the claim
@@ -32,8 +32,9 @@ from hydropneumatic_repro import claims6 as C6
 from hydropneumatic_repro import testing as T
 from hydropneumatic_repro.testing import expect
 
-APERIODIC = 0.10
-"""Relative tolerance of values taken from runs without a periodic steady state."""
+APERIODIC = 0.15
+"""Relative tolerance of values taken from runs without a periodic steady state: their envelope
+moves by up to 11 % with the position of its 50 s window (runs ending at 150, 200, 250 s)."""
 HZ = 1e-6  # grid frequencies are exact
 S = 0.02  # s: settling and peak times
 
@@ -54,70 +55,74 @@ def bump(fn):
 
 # ---- frequency response (Ch. 6.3) ---------------------------------------------------------------
 def test_C6_1_hull_bounce_transmissibility_lower_in_1_2_Hz_except_small_amplitude_equilibrium_not_lower_above_7_5_Hz():
-    """C6.1 "considerably lower in 1-2 Hz" reproduced in three readings (-31 %, -23 %, -48 %);
+    """C6.1 "considerably lower in 1-2 Hz" reproduced in three readings (-29 %, -23 %, -48 %);
     departs from C6.1 with the equilibrium sizing at Y = 0.025 m (4.75 vs 4.84 at 1.8 Hz, -2 %: the
     exactly sized strut is stiffer than the bar it replaces). With the equilibrium sizing at
-    0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.78 vs 5.95 at 2.1 Hz).
-    "Lower above 7.5 Hz" departs from C6.1 in every reading: at the road-wheel resonances the HP
-    vehicle is lower at only 22-52 % of the grid points."""
+    0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.79 vs 6.09 at 2.1 Hz, both on the
+    stops). "Lower above 7.5 Hz" departs from C6.1 in every reading: near the road-wheel resonances
+    the HP vehicle is lower at only 17-52 % of the grid points (0-62 % of the periodic ones)."""
     v = freq(C6.C6_1)
     expect(v[0], "NN", {"peak_1_2Hz_HP": 4.7451, "peak_1_2Hz_conv": 4.8426, "f_1_2Hz_HP": (1.8, HZ)})
-    expect(v[1], "YN", {"peak_1_2Hz_HP": 3.9574, "peak_1_2Hz_conv": 5.7316, "peak_hull_HP": 5.7808, "f_hull_HP": (2.4, HZ), "peak_hull_conv": 5.9468})
-    expect(v[2], "YN", {"peak_1_2Hz_HP": 3.7453, "f_1_2Hz_HP": (1.6, HZ), "frac_lower_above_7p5": (0.522, 0.01)})
-    expect(v[3], "YN", {"peak_1_2Hz_HP": 3.0056, "f_1_2Hz_HP": (1.7, HZ)})
+    expect(v[1], "YN", {"peak_1_2Hz_HP": 4.058, "peak_1_2Hz_conv": 5.737, "peak_hull_HP": 5.785, "peak_hull_conv": 6.086}, rel=APERIODIC)
+    expect(v[2], "YN", {"peak_1_2Hz_HP": 3.7453, "f_1_2Hz_HP": (1.6, HZ), "peak_1_2Hz_conv": 4.8426, "frac_lower_above_7p5_periodic": (0.615, 0.01)})
+    expect(v[3], "YN", {"peak_1_2Hz_HP": 3.0056, "f_1_2Hz_HP": (1.7, HZ), "frac_lower_above_7p5_periodic": (0.0, 1e-9)})
 
 
-def test_C6_2_bounce_acceleration_resonant_peak_lower_response_above_not_slightly_larger():
-    """C6.2 "considerably lower resonant peak" reproduced in three readings (-17 %, -27 %, -69 %),
-    departs from C6.2 with the equilibrium sizing at Y = 0.025 m (-3 %). "Slightly larger in
-    2.5-10 Hz" departs from C6.2 in every reading: at 0.025 m the HP vehicle is lower at half the
-    points (down to -20 % / -31 %), at 0.05 m up to twice the conventional near the wheel
-    resonances."""
+def test_C6_2_bounce_acceleration_resonant_peak_lower_except_equilibrium_response_above_not_slightly_larger():
+    """C6.2 "considerably lower resonant peak" reproduced with the thesis_A5 sizing (-27 %, -70 %);
+    departs from C6.2 with the equilibrium sizing (-3 % at 0.025 m; -9 % at 0.05 m, aperiodic
+    envelopes on the stops). "Slightly larger in 2.5-10 Hz" departs from C6.2 in every reading,
+    at the periodic points alone too: at 0.025 m the HP vehicle is lower at half the points (down
+    to -20 % / -31 %), at 0.05 m up to +44 % / +39 % larger."""
     v = freq(C6.C6_2)
-    expect(v[0], "NN", {"peak_HP": 4.7947, "peak_conv": 4.9570, "min_d_2p5_10": (-0.2025, 0.01)})
-    expect(v[1], "YN", {"peak_HP": 7.9115, "f_HP": (2.3, HZ), "peak_conv": 9.5444, "f_conv": (2.1, HZ)})
-    expect(v[2], "YN", {"peak_HP": 3.6402, "min_d_2p5_10": (-0.3055, 0.01)})
-    expect(v[3], "YN", {"peak_HP": 2.9885, "peak_conv": 9.5444})
+    expect(v[0], "NN", {"peak_HP": 4.7947, "peak_conv": 4.9570, "min_d_2p5_10_periodic": (-0.2025, 0.01)})
+    expect(v[1], "NN", {"peak_HP": 9.250, "peak_conv": 10.127, "max_d_2p5_10_periodic": (0.443, 0.05)}, rel=APERIODIC)
+    expect(v[2], "YN", {"peak_HP": 3.6402, "peak_conv": 4.9570, "min_d_2p5_10_periodic": (-0.3055, 0.01)})
+    expect(v[3], "YN", {"peak_HP": 2.9885, "max_d_2p5_10_periodic": (0.387, 0.05)})
+    expect(v[3], "YN", {"peak_conv": 10.127}, rel=APERIODIC)
 
 
-def test_C6_3_peak_pitch_transmissibility_0_3_to_1_3_rad_per_m_not_0_2_and_1_9():
+def test_C6_3_peak_pitch_transmissibility_0_3_to_1_4_rad_per_m_not_0_2_and_1_9():
     """Departs from C6.3: the in-phase excitation of N19 excites pitch only through the vehicle's
-    fore-aft asymmetry; conventional peaks 0.337 rad/m (Y = 0.025 m) and 1.255 rad/m (0.05 m, on
-    the stops), HP 0.293 / 1.302 (equilibrium) and 0.589 / 0.346 (thesis_A5), against the
-    thesis's 1.9 and 0.2 rad/m. The HP peak is lower than the conventional one in two readings
-    (reproduced there); HP is lower at higher frequency at only 38-59 % of the points from 2.5 Hz."""
+    fore-aft asymmetry. Conventional peaks 0.337 rad/m (Y = 0.025 m) and 1.45 rad/m (0.05 m: an
+    aperiodic envelope on the stops, within 25 % of the thesis's 1.9, so "reproduced" there,
+    marginally); HP 0.293 / 1.40 (equilibrium) and 0.589 / 0.346 (thesis_A5), never near 0.2.
+    The HP peak is lower than the conventional one in two readings (reproduced there, -13 % and
+    -76 %); HP is lower at higher frequency at only 35-58 % of the periodic points from 2.5 Hz."""
     v = freq(C6.C6_3)
-    expect(v[0], "NNYN", {"peak_HP": 0.29331, "f_HP": (1.9, HZ), "peak_conv": 0.33672, "f_conv": (1.7, HZ)})
-    expect(v[1], "NNNN", {"peak_HP": 1.3024, "peak_conv": 1.2547})
-    expect(v[2], "NNNN", {"peak_HP": 0.58941, "f_HP": (1.4, HZ)})
-    expect(v[3], "NNYN", {"peak_HP": 0.34558, "peak_conv": 1.2547})
+    expect(v[0], "NNYN", {"peak_HP": 0.29332, "f_HP": (1.9, HZ), "peak_conv": 0.33672, "f_conv": (1.7, HZ)})
+    expect(v[1], "NYNN", {"peak_HP": 1.398, "peak_conv": 1.448}, rel=APERIODIC)
+    expect(v[2], "NNNN", {"peak_HP": 0.58941, "f_HP": (1.4, HZ), "peak_conv": 0.33672})
+    expect(v[3], "NYYN", {"peak_HP": 0.34558, "f_HP": (1.4, HZ)})
+    expect(v[3], "NYYN", {"peak_conv": 1.448}, rel=APERIODIC)
 
 
-def test_C6_4_pitch_acceleration_near_wheel_resonance_larger_with_HP_by_1_to_6_percent():
-    """C6.4 reproduced in all four readings, marginally: the HP peak in 9-14 Hz is 1-2 % above the
-    conventional's 939 (Y = 0.025 m) and 1-6 % above its 593 (0.05 m) rad/s^2/m. The peaks come
-    from aperiodic responses with the middle stations' arms on their stops (N20), the envelope of
-    the last 10 s, and lie at different grid frequencies (11.75-12.5 Hz)."""
+def test_C6_4_pitch_acceleration_near_wheel_resonance_HP_equal_to_conventional_within_the_aperiodic_margin():
+    """Departs from C6.4 in all four readings: the HP peak in 9-14 Hz is 948 / 655 (equilibrium) and
+    941 / 598 (thesis_A5) rad/s^2/m against the conventional's 937 / 602 (Y = 0.025 / 0.05 m),
+    -1 % to +9 %: the peaks are envelopes of aperiodic responses with the middle stations' arms on
+    their stops (N20), equal within their 10 % uncertainty, not larger."""
     v = freq(C6.C6_4)
-    expect(v[0], "Y", {"peak_HP": 952.7, "f_HP": (12.25, HZ), "peak_conv": 939.0, "f_conv": (12.0, HZ)}, rel=APERIODIC)
-    expect(v[1], "Y", {"peak_HP": 600.6, "f_HP": (11.75, HZ), "peak_conv": 592.7}, rel=APERIODIC)
-    expect(v[2], "Y", {"peak_HP": 953.7}, rel=APERIODIC)
-    expect(v[3], "Y", {"peak_HP": 627.7, "peak_conv": 592.7}, rel=APERIODIC)
+    expect(v[0], "N", {"peak_HP": 947.8, "peak_conv": 936.9}, rel=APERIODIC)
+    expect(v[1], "N", {"peak_HP": 654.7, "peak_conv": 601.7}, rel=APERIODIC)
+    expect(v[2], "N", {"peak_HP": 940.5}, rel=APERIODIC)
+    expect(v[3], "N", {"peak_HP": 598.4, "peak_conv": 601.7}, rel=APERIODIC)
 
 
 def test_C6_5_wheel_resonances_in_9_14_Hz_eliminated_at_wheels_1_and_5_wheel_3_hull_peak_stays():
     """C6.5 reproduced for the wheel resonances in 9-14 Hz (conventional wheels 1 / 3 / 5 peak at
-    11.25-11.5 / 12.25 / 10.75-11.25 Hz), for HP removing the wheel 1 and 5 peaks (0.51-0.79
-    against 1.69-1.79)
-    and for wheel 3 keeping its wheel-resonance peak. "HP nearly removes the wheel 3 hull-resonance
-    peak" is reproduced only with the thesis_A5 sizing at 0.05 m (1.36 vs 5.43); departs from C6.5
-    in the other readings (1.68 vs 1.44, 4.56 vs 5.43, 1.48 vs 1.44)."""
+    11.25 / 12.25 / 11.25 Hz), for HP removing the wheel 1 and 5 peaks (0.51-0.78 against
+    1.73-1.82) and for wheel 3 keeping its wheel-resonance peak (4.9-8.1 against 4.7-9.1).
+    "HP nearly removes the wheel 3 hull-resonance peak" is reproduced only with the thesis_A5
+    sizing at 0.05 m (1.36 vs 5.41); departs from C6.5 in the other readings (1.68 vs 1.44,
+    4.57 vs 5.41, 1.48 vs 1.44)."""
     v = freq(C6.C6_5)
-    expect(v[0], "YYYN", {"wheel3_hull_HP": 1.6790, "wheel3_hull_conv": 1.4355, "conv_wheel1_f": (11.5, HZ), "conv_wheel3_f": (12.25, HZ), "conv_wheel5_f": (10.75, HZ)})
-    expect(v[0], "YYYN", {"HP_wheel1_peak": 0.681, "conv_wheel1_peak": 1.771, "HP_wheel3_peak": 7.90, "conv_wheel3_peak": 8.98}, rel=APERIODIC)
-    expect(v[1], "YYYN", {"wheel3_hull_HP": 4.555, "wheel3_hull_conv": 5.434}, rel=APERIODIC)
+    expect(v[0], "YYYN", {"wheel3_hull_HP": 1.6790, "wheel3_hull_conv": 1.4355})
+    expect(v[0], "YYYN", {"HP_wheel1_peak": 0.691, "conv_wheel1_peak": 1.819, "HP_wheel5_peak": 0.779, "HP_wheel3_peak": 8.10, "conv_wheel3_peak": 9.07}, rel=APERIODIC)
+    expect(v[1], "YYYN", {"wheel3_hull_HP": 4.566, "wheel3_hull_conv": 5.412, "HP_wheel1_peak": 0.529, "conv_wheel1_peak": 1.783}, rel=APERIODIC)
     expect(v[2], "YYYN", {"wheel3_hull_HP": 1.4844, "wheel3_hull_conv": 1.4355})
-    expect(v[3], "YYYY", {"wheel3_hull_HP": 1.3562, "wheel3_hull_conv": 5.434}, rel=APERIODIC)
+    expect(v[3], "YYYY", {"wheel3_hull_HP": 1.3562})
+    expect(v[3], "YYYY", {"wheel3_hull_conv": 5.412, "HP_wheel3_peak": 4.90}, rel=APERIODIC)
 
 
 # ---- bumps at 4.17 m/s (Ch. 6.4) -----------------------------------------------------------------
