@@ -1,10 +1,10 @@
-"""The thesis's Chapter 5 claims (THESIS-CLAIMS.md) as checks on measured data, with verdicts.
+"""The thesis's Chapter 5 claims (C5.1-C5.26, listed in docs/reproduction.md) as checks on measured data, with verdicts.
 
 Each ``C5_x`` function takes the experiment data it needs and returns one :class:`Verdict` per
 reading (the shock claims: base down, the thesis's convention, and base up; N9). A verdict holds
 the numbers it was decided on and one boolean per statement of the claim (``parts``). The words
 of the prose have the fixed meanings of :mod:`.qualifiers` (one table for every claim of
-Chapters 5 and 6, also in docs/reproduction.md). A claim is judged as THESIS-CLAIMS.md words it;
+Chapters 5 and 6, also in docs/reproduction.md). A claim is judged as its summary (CLAIMS) words it;
 where the thesis's own sentence uses a different qualifier, the verdict's detail says so and
 gives that reading too.
 """

@@ -1,7 +1,7 @@
-"""The thesis's Chapter 6 claims (THESIS-CLAIMS.md) as checks on the vehicle runs, with verdicts.
+"""The thesis's Chapter 6 claims (C6.1-C6.18, listed in docs/reproduction.md) as checks on the vehicle runs, with verdicts.
 
 The qualifiers have the fixed meanings of :mod:`.qualifiers`, the same table as Chapter 5.
-Readings: each strut sizing of MODEL-NOTES N17 (``equilibrium``, ``thesis_A5``) against the
+Readings: each strut sizing of N17 (docs/thesis-misprints.md) (``equilibrium``, ``thesis_A5``) against the
 conventional vehicle, and for the frequency response each harmonic amplitude of N19
 (Y = 0.025 m, 0.05 m). "Settling time" of a bump run: the last time the channel exceeds 5 % of
 its own peak (the vehicle returns to rest on flat ground), within the 6 s record. C6.6 and C6.7

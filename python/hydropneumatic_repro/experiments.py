@@ -2,7 +2,7 @@
 
 Each function runs one family of scenarios through the FMUs and returns plain containers
 (ShockResult, DataFrame); the report and the tests call the same functions, the tests on smaller
-frequency grids. Scenario conventions: MODEL-NOTES N9 (shock amplitude 0.10 m, nu = 15,
+frequency grids. Scenario conventions (docs/thesis-misprints.md): N9 (shock amplitude 0.10 m, nu = 15,
 omega_o fixed, base down = thesis convention, also up), N10 (harmonic 0.05 m from rest, steady
 state per period), N17-N19 (vehicle).
 """

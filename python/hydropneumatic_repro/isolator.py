@@ -2,7 +2,7 @@
 
 Every runner takes ``overrides``: FMU variable names to values (``{"strut.gamma": 1.0}``); the
 keyword arguments ``spring`` and ``fluid`` are shorthands for ``spring`` and ``strut.fluid``.
-Displacements are upward positive from static equilibrium (MODEL-NOTES N1): the thesis's shocks
+Displacements are upward positive from static equilibrium (N1 of docs/thesis-misprints.md): the thesis's shocks
 lower the base, which is a negative ``Z`` here (N9).
 """
 

@@ -1,6 +1,6 @@
 """Local equivalent linearization of the incompressible hydropneumatic isolator (Ch. 3.4, 5.3.1).
 
-Equations as corrected in MODEL-NOTES N11:
+Equations as corrected in N11 of docs/thesis-misprints.md:
 
 * orifice damping  C_eo = 8/(3 pi) C_v omega Z                              (eq. 3.13)
 * Coulomb friction C_ec = 4 F_f / (pi omega Z)                              (eq. 3.16)

@@ -1,4 +1,4 @@
-"""Response metrics of the thesis (Ch. 5.2, eq. 5.1, Ch. 6.2, Ch. 6.4) as defined in MODEL-NOTES N10/N19.
+"""Response metrics of the thesis (Ch. 5.2, eq. 5.1, Ch. 6.2, Ch. 6.4) as defined in N10/N19 of docs/thesis-misprints.md.
 
 All functions take plain numpy arrays; nothing here knows about FMUs.
 """

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Mapping
 
 G = 9.81
-"""Gravitational acceleration, m/s2 (MODEL-NOTES N1)."""
+"""Gravitational acceleration, m/s2 (N1 of docs/thesis-misprints.md)."""
 
 ISOLATOR_DEFAULTS: dict[str, float] = {
     "M": 500.0,  # isolator mass, kg

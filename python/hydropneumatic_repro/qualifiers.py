@@ -78,12 +78,12 @@ STILL_OSCILLATING_S = 4.0
 
 RULES = [
     # (words, rule) in the order of docs/reproduction.md
-    ("identical, equal, virtually / almost / nearly identical, virtually / almost unchanged, negligible, (virtually / almost) no effect, almost unaffected", f"|relative change| < {IDENTICAL:.0%}"),
-    ("similar, quite similar, unaffected, converge, follows (quite) closely, good correlation, approximately equal / the average", f"|relative change| < {SIMILAR:.0%}"),
+    ("identical, equal, virtually / almost / nearly identical, virtually / almost unchanged, negligible, (virtually / almost) no effect, almost unaffected", f"relative change, in absolute value, < {IDENTICAL:.0%}"),
+    ("similar, quite similar, unaffected, converge, follows (quite) closely, good correlation, approximately equal / the average", f"relative change, in absolute value, < {SIMILAR:.0%}"),
     ("very slightly (in a stated direction)", f"0 < change < {VERY_SLIGHT:.0%}"),
     ("slightly, slight (in a stated direction)", f"0 < change < {SLIGHT:.0%}"),
-    ("considerably, significantly, markedly, sharply, much, strongly", f"|relative change| > {CONSIDERABLE:.0%}"),
-    ("not significantly, insignificant, no significant effect", f"|relative change| < {NOT_SIGNIFICANT:.0%}"),
+    ("considerably, significantly, markedly, sharply, much, strongly", f"relative change, in absolute value, > {CONSIDERABLE:.0%}"),
+    ("not significantly, insignificant, no significant effect", f"relative change, in absolute value, < {NOT_SIGNIFICANT:.0%}"),
     ("lower, higher, faster, between, increases, decreases (unqualified)", "strict inequality"),
     ("the same, where a value is the envelope of an aperiodic run (vehicle near resonance, on its stops)", f"holds only beyond {APERIODIC_MARGIN:.0%}"),
     ("over a wide range", f"holds at >= {SHARE_WIDE:.0%} of the grid points"),
@@ -103,9 +103,9 @@ RULES = [
     ("vehicle: the hull resonances (no band named)", f"{VEH_HULL[0]}-{VEH_HULL[1]} Hz"),
     ("vehicle: higher frequencies (above the hull resonances)", f"from {VEH_ABOVE_HULL} Hz"),
     ("vehicle: road-wheel resonance", f"{VEH_WHEEL[0]:g}-{VEH_WHEEL[1]:g} Hz"),
-    ("at first, initially, the first half cycle (a transient)", f"the first extremum above {FIRST_PEAK:.0%} of the run's largest |value|"),
+    ("at first, initially, the first half cycle (a transient)", f"the first extremum above {FIRST_PEAK:.0%} of the run's largest absolute value"),
     ("keeps oscillating, continues to oscillate", f"not settled by {STILL_OSCILLATING_S:g} s"),
-    ("time histories compared ('the responses are identical / similar')", "on their peak |values| (the thesis's own summary measure); the largest pointwise difference is reported"),
+    ("time histories compared ('the responses are identical / similar')", "on their peak absolute values (the thesis's own summary measure); the largest pointwise difference is reported"),
 ]
 
 

@@ -1,6 +1,6 @@
 """An independent SciPy implementation of the incompressible isolator and the linear comparator.
 
-Written from the thesis equations and MODEL-NOTES alone, not from the Rust sources, to cross-check
+Written from the thesis equations and the notes of docs/thesis-misprints.md alone, not from the Rust sources, to cross-check
 the FMU (``tests/python/test_package_reference.py``). Upward positive, about static equilibrium
 (N1); strut compression s = z_o - z_p, compression rate v = v_o - v_p.
 

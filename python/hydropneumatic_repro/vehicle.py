@@ -3,7 +3,7 @@
 Station configurations (``station[i].kind``: torsion_bar = 1, torsion_bar_damper = 2,
 hydropneumatic = 3): the thesis's conventional vehicle is (2, 1, 1, 1, 2), its hydropneumatic
 vehicle (3, 1, 1, 1, 3) (Ch. 6.1). ``sizing`` selects the static sizing of the struts
-(MODEL-NOTES N17: ``equilibrium`` or ``thesis_A5``); it has no effect without a strut.
+(N17 of docs/thesis-misprints.md: ``equilibrium`` or ``thesis_A5``); it has no effect without a strut.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
-"""The thesis's Chapter 5 claims (THESIS-CLAIMS.md C5.1-C5.26) asserted on the packaged isolator FMU.
+"""The thesis's Chapter 5 claims (C5.1-C5.26, listed in docs/reproduction.md) asserted on the packaged isolator FMU.
 
-Scenarios of MODEL-NOTES N9/N10: shocks |Z| = 0.10 m, nu = 15, omega_o = 7.9159 rad/s, with the
+Scenarios of N9/N10 (docs/thesis-misprints.md): shocks |Z| = 0.10 m, nu = 15, omega_o = 7.9159 rad/s, with the
 base moving down (the thesis's convention) and up; harmonic Z = 0.05 m from rest to the N10 steady
 state on the report's frequency grid. The prose's qualifiers have the fixed meanings of
 hydropneumatic_repro.qualifiers (docs/reproduction.md), the same for every claim.

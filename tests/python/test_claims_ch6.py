@@ -1,6 +1,6 @@
-"""The thesis's Chapter 6 claims (THESIS-CLAIMS.md C6.1-C6.18) asserted on the packaged vehicle FMU.
+"""The thesis's Chapter 6 claims (C6.1-C6.18, listed in docs/reproduction.md) asserted on the packaged vehicle FMU.
 
-Scenarios of MODEL-NOTES N17-N19: the conventional vehicle (2, 1, 1, 1, 2) against the
+Scenarios of N17-N19 (docs/thesis-misprints.md): the conventional vehicle (2, 1, 1, 1, 2) against the
 hydropneumatic one (3, 1, 1, 1, 3) with both strut sizings (``equilibrium``, the consistent static
 force; ``thesis_A5``, the thesis's printed A.5); harmonic terrain in phase under all wheels with
 Y = 0.025 m and 0.05 m (transmissibility = half peak-to-peak / Y after an amplitude ramp, runs up
@@ -12,7 +12,7 @@ of hydropneumatic_repro.qualifiers, the same as Chapter 5.
 Each test asserts every statement of its claim for every reading (``expect``: Y = reproduced,
 N = our model departs) and the measured numbers (1 % unless stated; values from aperiodic runs
 to 15 %, since they are the envelope of a response on its stops). Most of Chapter 6 is not
-reproduced by the physically consistent model (MODEL-NOTES N13: the printed equations of motion
+reproduced by the physically consistent model (N13: the printed equations of motion
 have misprints the thesis's own simulation may have carried; N17: neither sizing gives the
 thesis's strut; N19: the thesis gives no harmonic amplitude). Every test with an N names the claim
 it departs from; docs/reproduction.md gives the numbers and the most likely reason.
