@@ -257,12 +257,10 @@ pub(crate) fn put_solver<const N: usize>(out: &mut Vec<u8>, st: &SolverState<N>)
 pub(crate) fn get_solver<const N: usize>(
     r: &mut state_bytes::Reader<'_>,
 ) -> Result<SolverState<N>, ModelError> {
-    let mut v = [0.0; 32];
-    let n = crate::solver::STATE_HEADER_LEN + N;
-    for x in v.iter_mut().take(n) {
-        *x = r.f64()?;
-    }
-    SolverState::from_f64s(&v[..n])
+    let v = (0..crate::solver::state_image_len(N))
+        .map(|_| r.f64())
+        .collect::<Result<Vec<f64>, _>>()?;
+    SolverState::from_f64s(&v)
         .ok_or_else(|| ModelError::error("serialized FMU state is corrupted (integrator state)"))
 }
 

@@ -1,7 +1,9 @@
 //! Dormand–Prince 5(4) (FSAL, 7 stages) with the PI step-size controller of Hairer's DOPRI5
 //! (Hairer, Nørsett, Wanner, *Solving ODEs I*, II.4 and IV.2).
 
-use super::{error_norm, h_min, pow_fast, OdeSystem, Segment, Settings, SolveError, SolverState};
+use super::{
+    error_norm, h_min, pow_fast, DenseKind, OdeSystem, Segment, Settings, SolveError, SolverState,
+};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -97,6 +99,8 @@ pub(crate) fn initial_step<S: OdeSystem<N>, const N: usize>(
     (100.0 * h).min(h1).min(h_max)
 }
 
+/// Step from the front `(st.t_f, st.y_f)` until it reaches `seg.stop()`; the step that ends
+/// beyond the call's end `seg.t_out` leaves its continuous extension in `st.dense`.
 pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     st: &mut SolverState<N>,
     sys: &S,
@@ -107,8 +111,9 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     let scales = sys.scales();
     let rtol = settings.rtol;
     let h_max = settings.h_max;
-    let mut t = st.t;
-    let mut y = st.y;
+    let stop = seg.stop();
+    let mut t = st.t_f;
+    let mut y = st.y_f;
     let mut k1 = [0.0; N];
     match st.f_cache.take() {
         Some(f) => k1 = f,
@@ -134,7 +139,7 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     let mut rejected_last = false;
     let mut last_error: Option<S::Error> = None;
     let mut limit = sys.step_limit(t, &y, &k1);
-    while t < seg.end {
+    while t < stop {
         if *budget == 0 {
             return Err(SolveError::TooManySteps { t });
         }
@@ -222,8 +227,6 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
             if rejected_last {
                 h_new = h_new.min(hs);
             }
-            // A step shortened to land keeps the proposal it was cut from, so that the step
-            // size carries across calls undisturbed by where they end.
             if hs < 0.5 * h_prop {
                 // Shortened to land or by the step limit: keep the proposal it was cut from
                 // (so the step size carries across calls undisturbed by where they end).
@@ -232,7 +235,12 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
                 st.err_old = err.max(1e-4);
                 h = h_new;
             }
-            t = if landing { seg.end } else { t + hs };
+            let t_new = if landing { seg.end } else { t + hs };
+            if t_new > seg.t_out {
+                // The call ends inside this step: keep its continuous extension.
+                dense_output(st, t, hs, &y, &y_new, [&k1, &k3, &k4, &k5, &k6, &k7]);
+            }
+            t = t_new;
             y = y_new;
             k1 = k7;
             m_old = m_new;
@@ -249,14 +257,49 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
             rejected_last = true;
         }
     }
-    st.t = t;
-    st.y = y;
+    st.t_f = t;
+    st.y_f = y;
     st.h = h;
     // k1 = f(t, y) unless the segment ended on a breakpoint (its last stage saw the left limit).
-    st.f_cache = if seg.t_last_stage == seg.end {
+    st.f_cache = if t != seg.end || seg.t_last_stage == seg.end {
         Some(k1)
     } else {
         None
     };
     Ok(())
+}
+
+// Dense output (Hairer's DOPRI5, Shampine's 4th-order continuous extension).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// Coefficients of the continuous extension of the step [t0, t0 + h] from y0 to y1 with
+/// stages k = (k1, k3, k4, k5, k6, k7) (`Dense::eval` evaluates it).
+#[inline]
+fn dense_output<const N: usize>(
+    st: &mut SolverState<N>,
+    t0: f64,
+    h: f64,
+    y0: &[f64; N],
+    y1: &[f64; N],
+    k: [&[f64; N]; 6],
+) {
+    let d = &mut st.dense;
+    d.kind = DenseKind::DormandPrince;
+    d.t0 = t0;
+    d.h = h;
+    let [k1, k3, k4, k5, k6, k7] = k;
+    for i in 0..N {
+        let ydiff = y1[i] - y0[i];
+        let bspl = h * k1[i] - ydiff;
+        d.c[0][i] = y0[i];
+        d.c[1][i] = ydiff;
+        d.c[2][i] = bspl;
+        d.c[3][i] = ydiff - h * k7[i] - bspl;
+        d.c[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+    }
 }

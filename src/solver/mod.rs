@@ -85,9 +85,13 @@ pub struct Settings {
     pub h_rk4: f64,
     /// Safety cap on the steps of one `integrate_to` call.
     pub max_steps: u64,
-    /// The system is the same function as in the previous call (no input changed): the
-    /// derivative at the end of that call may be reused (Dormand–Prince's FSAL across calls).
-    /// Results are bit-identical either way; this only saves one evaluation per call.
+    /// The system is the same function as in the previous call (no input changed, or the
+    /// inputs are the exact continuation of the previous ones). Then the integration continues
+    /// from its front (the end of the last step, which may lie beyond the previous call's end)
+    /// with the derivative there, and the error-controlled methods let their last step run past
+    /// `t_end` with its natural size, reporting the state at `t_end` from the method's
+    /// continuous extension. When false the front is discarded and the integration restarts at
+    /// the reported point (t, y), landing exactly on `t_end`.
     pub same_system: bool,
 }
 
@@ -147,14 +151,93 @@ pub struct Stats {
     pub rejected: u64,
     pub rhs_evals: u64,
     pub jacobians: u64,
+    /// Calls answered from the continuous extension of a step taken earlier (no step).
+    pub interpolated_calls: u64,
 }
 
-/// The integration state: time, state vector and the step-size controller's memory.
+/// Which continuous extension [`Dense`] holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DenseKind {
+    /// None: the front is the reported point.
+    None,
+    /// Dormand–Prince's 4th-order extension (Hairer's DOPRI5 `CONTD5`).
+    DormandPrince,
+    /// RODAS4's 3rd-order extension (Hairer's RODAS `CONTRO`).
+    Rosenbrock,
+}
+
+impl DenseKind {
+    fn code(self) -> f64 {
+        match self {
+            DenseKind::None => 0.0,
+            DenseKind::DormandPrince => 1.0,
+            DenseKind::Rosenbrock => 2.0,
+        }
+    }
+    fn from_code(c: f64) -> Option<Self> {
+        match c {
+            x if x == 0.0 => Some(DenseKind::None),
+            x if x == 1.0 => Some(DenseKind::DormandPrince),
+            x if x == 2.0 => Some(DenseKind::Rosenbrock),
+            _ => None,
+        }
+    }
+}
+
+/// Continuous extension of the last step [t0, t0 + h]: y(t0 + θh) as a polynomial in θ with
+/// vector coefficients `c` (the methods' own forms, see [`Dense::eval`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dense<const N: usize> {
+    pub kind: DenseKind,
+    pub t0: f64,
+    pub h: f64,
+    pub c: [[f64; N]; 5],
+}
+
+impl<const N: usize> Dense<N> {
+    pub const NONE: Dense<N> = Dense {
+        kind: DenseKind::None,
+        t0: 0.0,
+        h: 0.0,
+        c: [[0.0; N]; 5],
+    };
+
+    /// y(t) for t in the step, into `out`.
+    #[inline]
+    pub fn eval(&self, t: f64, out: &mut [f64; N]) {
+        let th = (t - self.t0) / self.h;
+        let th1 = 1.0 - th;
+        let c = &self.c;
+        match self.kind {
+            // y0 + θ(Δ + (1−θ)(b + θ(Δ − h f1 − b + (1−θ) r5)))
+            DenseKind::DormandPrince => {
+                for i in 0..N {
+                    out[i] = c[0][i] + th * (c[1][i] + th1 * (c[2][i] + th * (c[3][i] + th1 * c[4][i])));
+                }
+            }
+            // (1−θ) y0 + θ (y1 + (1−θ)(r2 + θ r3))
+            DenseKind::Rosenbrock => {
+                for i in 0..N {
+                    out[i] = c[0][i] * th1 + th * (c[1][i] + th1 * (c[2][i] + th * c[3][i]));
+                }
+            }
+            DenseKind::None => {}
+        }
+    }
+}
+
+/// The integration state: the reported point (t, y), the front of the integration (t_f, y_f)
+/// with the continuous extension of the step that reached it, and the step-size controller's
+/// memory.
+///
+/// The front is where the last accepted step ended; t ≤ t_f. When t < t_f the reported state
+/// y was interpolated in that step (the system being the same across calls, the last step ran
+/// past the call's end). When t = t_f, y = y_f.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverState<const N: usize> {
-    /// Current time, s.
+    /// Reported time, s.
     pub t: f64,
-    /// Current state.
+    /// Reported state, at `t`.
     pub y: [f64; N],
     /// Step size to try next (0: not yet known, estimated at the next call), s.
     pub h: f64,
@@ -163,15 +246,28 @@ pub struct SolverState<const N: usize> {
     /// Gustafsson controller memory (Rosenbrock: previous accepted step and error).
     pub h_acc: f64,
     pub err_acc: f64,
+    /// Front of the integration (end of the last accepted step), s; ≥ `t`.
+    pub t_f: f64,
+    /// State at the front.
+    pub y_f: [f64; N],
+    /// Continuous extension of the step that ended at `t_f` (valid when t < t_f).
+    pub dense: Dense<N>,
     /// Counters (not serialised, not compared meaningfully).
     pub stats: Stats,
-    /// f(t, y) when known from the last step (not serialised: recomputing it gives the same
+    /// f(t_f, y_f) when known from the last step (serialised: a restored state must continue
+    /// bit-identically, and recomputing it with the next call's system need not give the same
     /// bits).
     pub f_cache: Option<[f64; N]>,
 }
 
-/// Number of f64 in [`SolverState::to_f64s`] besides the state vector.
-pub const STATE_HEADER_LEN: usize = 5;
+/// Number of f64 in [`SolverState::to_f64s`] besides the 8 vectors of length N (y, y_f,
+/// f_cache and the 5 dense coefficients).
+pub const STATE_HEADER_LEN: usize = 10;
+
+/// Length of [`SolverState::to_f64s`] for dimension `n`.
+pub const fn state_image_len(n: usize) -> usize {
+    STATE_HEADER_LEN + 8 * n
+}
 
 impl<const N: usize> SolverState<N> {
     pub fn new(t: f64, y: [f64; N]) -> Self {
@@ -182,43 +278,115 @@ impl<const N: usize> SolverState<N> {
             err_old: 1e-4,
             h_acc: 0.0,
             err_acc: 1e-2,
+            t_f: t,
+            y_f: y,
+            dense: Dense::NONE,
             stats: Stats::default(),
             f_cache: None,
         }
     }
 
-    /// Plain-f64 image: `[t, h, err_old, h_acc, err_acc, y_0 … y_{N−1}]`.
+    /// Plain-f64 image: `[t, h, err_old, h_acc, err_acc, t_f, dense kind, dense t0, dense h,
+    /// f_cache known (0/1), y, y_f, f_cache, dense c0 … c4]` (each vector N long; an unknown
+    /// f_cache and an absent extension are written as zeros).
     pub fn to_f64s(&self) -> Vec<f64> {
-        let mut v = vec![self.t, self.h, self.err_old, self.h_acc, self.err_acc];
+        let mut v = Vec::with_capacity(state_image_len(N));
+        v.extend_from_slice(&[
+            self.t,
+            self.h,
+            self.err_old,
+            self.h_acc,
+            self.err_acc,
+            self.t_f,
+            self.dense.kind.code(),
+            self.dense.t0,
+            self.dense.h,
+            self.f_cache.is_some() as u8 as f64,
+        ]);
         v.extend_from_slice(&self.y);
+        v.extend_from_slice(&self.y_f);
+        v.extend_from_slice(&self.f_cache.unwrap_or([0.0; N]));
+        for c in &self.dense.c {
+            v.extend_from_slice(c);
+        }
         v
     }
 
-    /// Inverse of [`SolverState::to_f64s`]; `None` if the length is wrong or a value is
-    /// non-finite or out of range.
+    /// Inverse of [`SolverState::to_f64s`]; `None` if the length is wrong, a value is
+    /// non-finite or out of range, or the front is inconsistent with the reported point.
     pub fn from_f64s(v: &[f64]) -> Option<Self> {
-        if v.len() != STATE_HEADER_LEN + N || !v.iter().all(|x| x.is_finite()) {
+        if v.len() != state_image_len(N) || !v.iter().all(|x| x.is_finite()) {
             return None;
         }
         if v[1] < 0.0 || v[2] <= 0.0 || v[3] < 0.0 || v[4] <= 0.0 {
             return None;
         }
-        let mut y = [0.0; N];
-        y.copy_from_slice(&v[STATE_HEADER_LEN..]);
+        let vec_at = |k: usize| {
+            let mut a = [0.0; N];
+            a.copy_from_slice(&v[STATE_HEADER_LEN + k * N..STATE_HEADER_LEN + (k + 1) * N]);
+            a
+        };
+        let (t, t_f) = (v[0], v[5]);
+        let kind = DenseKind::from_code(v[6])?;
+        let (t0, hd) = (v[7], v[8]);
+        let f_known = match v[9] {
+            x if x == 0.0 => false,
+            x if x == 1.0 => true,
+            _ => return None,
+        };
+        let mut dense = Dense {
+            kind,
+            t0,
+            h: hd,
+            c: [[0.0; N]; 5],
+        };
+        for (k, c) in dense.c.iter_mut().enumerate() {
+            *c = vec_at(3 + k);
+        }
+        let (y, y_f) = (vec_at(0), vec_at(1));
+        // The front: at the reported point, or ahead of it inside the extended step.
+        let consistent = if t_f == t {
+            y_f == y
+        } else {
+            t_f > t && kind != DenseKind::None && hd > 0.0 && t0 <= t
+        };
+        if !consistent {
+            return None;
+        }
         Some(SolverState {
-            t: v[0],
+            t,
             y,
             h: v[1],
             err_old: v[2],
             h_acc: v[3],
             err_acc: v[4],
+            t_f,
+            y_f,
+            dense,
             stats: Stats::default(),
-            f_cache: None,
+            f_cache: f_known.then(|| vec_at(2)),
         })
     }
 
-    /// Integrate from `self.t` to exactly `t_end`. On success the state is at `t_end`; on error
-    /// it is unchanged (the work is done on a copy and committed at the end).
+    /// True when the front lies ahead of the reported point with an extension covering it.
+    #[inline]
+    fn has_front_ahead(&self) -> bool {
+        self.t_f > self.t && self.dense.kind != DenseKind::None && self.dense.t0 <= self.t
+    }
+
+    /// Forget the front: the integration restarts at the reported point.
+    #[inline]
+    fn restart_at_reported(&mut self) {
+        self.t_f = self.t;
+        self.y_f = self.y;
+        self.f_cache = None;
+        self.dense.kind = DenseKind::None;
+    }
+
+    /// Integrate from `self.t` to exactly `t_end`. On success the reported state is at `t_end`
+    /// (stepped onto, or interpolated in a step that ran past it, see
+    /// [`Settings::same_system`]); on error the state is unchanged (the work is done on a copy
+    /// and committed at the end).
     pub fn integrate_to<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
@@ -247,21 +415,51 @@ impl<const N: usize> SolverState<N> {
         if t_end == self.t {
             return Ok(());
         }
-        let mut work = *self;
-        if !settings.same_system {
-            work.f_cache = None;
+        // Continue from the front only for the same system, and only from a front that is
+        // consistent with the reported point (a caller may have moved `t` to its own clock).
+        let keep_front = settings.same_system
+            && settings.method != Method::Rk4
+            && (self.has_front_ahead() || (self.t_f == self.t && self.y_f == self.y));
+        if keep_front && self.t_f >= t_end {
+            // Inside the step taken earlier: nothing to integrate (no failure possible).
+            if self.t_f == t_end {
+                self.y = self.y_f;
+            } else {
+                self.dense.eval(t_end, &mut self.y);
+            }
+            self.t = t_end;
+            self.stats.interpolated_calls += 1;
+            return Ok(());
         }
+        let mut work = *self;
+        if !keep_front {
+            work.restart_at_reported();
+        }
+        // The last step may run past t_end (to a breakpoint at most) when the next call is
+        // expected to continue it.
+        let run_past = settings.same_system && settings.method != Method::Rk4;
         let mut budget = settings.max_steps;
         // Split at breakpoints: within a segment f is smooth in t.
-        while work.t < t_end {
-            let (seg_end, is_bp) = match sys.next_breakpoint(work.t) {
-                Some(b) if b < t_end => (b, true),
-                Some(b) if b == t_end => (t_end, true),
+        while work.t_f < t_end {
+            let t0 = work.t_f;
+            // A breakpoint within the time resolution of the front has been reached (a system
+            // recomputing its breakpoints each call may place one a few ulps off).
+            let mut bp = sys.next_breakpoint(t0);
+            while let Some(b) = bp {
+                if b - t0 > h_min(t0) {
+                    break;
+                }
+                bp = sys.next_breakpoint(b);
+            }
+            let (seg_end, is_bp) = match bp {
+                Some(b) if b <= t_end || run_past => (b, true),
+                None if run_past => (f64::INFINITY, false),
                 _ => (t_end, false),
             };
             let seg = Segment {
                 end: seg_end,
                 t_last_stage: if is_bp { seg_end.next_down() } else { seg_end },
+                t_out: t_end,
             };
             match settings.method {
                 Method::DormandPrince => {
@@ -270,22 +468,37 @@ impl<const N: usize> SolverState<N> {
                 Method::Rosenbrock => rodas::integrate(&mut work, sys, settings, seg, &mut budget)?,
                 Method::Rk4 => rk4::integrate(&mut work, sys, settings, seg)?,
             }
-            work.t = seg_end;
         }
+        if work.t_f == t_end {
+            work.y = work.y_f;
+            work.dense.kind = DenseKind::None;
+        } else {
+            work.dense.eval(t_end, &mut work.y);
+        }
+        work.t = t_end;
         *self = work;
         Ok(())
     }
 }
 
 /// A stretch of time on which f is smooth; a stage at its end is evaluated at `t_last_stage`
-/// (the left limit when the end is a breakpoint).
+/// (the left limit when the end is a breakpoint). The method steps until its front reaches
+/// `t_out` (the call's end) or the segment's end, whichever comes first; a segment may end
+/// after `t_out` (or never: `end` = ∞) when the last step may run past the call's end.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Segment {
     pub end: f64,
     pub t_last_stage: f64,
+    pub t_out: f64,
 }
 
 impl Segment {
+    /// Where the method stops stepping: once its front is at or beyond this time.
+    #[inline]
+    pub fn stop(&self) -> f64 {
+        self.end.min(self.t_out)
+    }
+
     /// Time of a stage at `t + c·h`, kept inside the segment (`landing`: this step ends at the
     /// segment end).
     #[inline]

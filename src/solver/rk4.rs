@@ -9,12 +9,12 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     settings: &Settings,
     seg: Segment,
 ) -> Result<(), SolveError<S::Error>> {
-    let t0 = st.t;
+    let t0 = st.t_f;
     let span = seg.end - t0;
     // Guard against 0.01/0.001 = 10.000000000000002 asking for an 11th step.
     let n = ((span / settings.h_rk4) * (1.0 - 1e-12)).ceil().max(1.0) as u64;
     let h = span / n as f64;
-    let mut y = st.y;
+    let mut y = st.y_f;
     let (mut k1, mut k2, mut k3, mut k4, mut yt) =
         ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     for i in 0..n {
@@ -45,8 +45,8 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     }
     st.stats.steps += n;
     st.stats.rhs_evals += 4 * n;
-    st.t = seg.end;
-    st.y = y;
+    st.t_f = seg.end;
+    st.y_f = y;
     st.f_cache = None;
     Ok(())
 }

@@ -7,7 +7,9 @@
 //! with one LU of the matrix. J and f_t are taken by forward
 //! differences at the start of the step (reused when the step is rejected).
 
-use super::{error_norm, h_min, pow_fast, OdeSystem, Segment, Settings, SolveError, SolverState};
+use super::{
+    error_norm, h_min, pow_fast, DenseKind, OdeSystem, Segment, Settings, SolveError, SolverState,
+};
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 const GAMMA: f64 = 0.25;
@@ -43,6 +45,17 @@ const C62: f64 = -0.798_113_298_806_489_3e1;
 const C63: f64 = -0.315_215_943_287_437_1e2;
 const C64: f64 = 0.163_193_054_312_313_6e2;
 const C65: f64 = -0.605_881_823_883_405_4e1;
+// Dense output (RODAS's CONTRO, order 3).
+const H21: f64 = 0.101_262_350_834_458_6e2;
+const H22: f64 = -0.748_799_587_761_016_7e1;
+const H23: f64 = -0.348_009_186_155_574_7e2;
+const H24: f64 = -0.799_277_170_756_882_3e1;
+const H25: f64 = 0.102_513_772_329_566_2e1;
+const H31: f64 = -0.676_280_339_280_125_3;
+const H32: f64 = 0.608_771_465_168_001_5e1;
+const H33: f64 = 0.164_308_432_089_247_8e2;
+const H34: f64 = 0.247_672_251_141_838_6e2;
+const H35: f64 = -0.659_438_912_571_687_2e1;
 
 // Controller (RODAS defaults): h_new = h/fac with fac in [1/6, 5], i.e. h_new/h in [0.2, 6];
 // safety 0.9.
@@ -59,6 +72,8 @@ fn arr<const N: usize>(v: &Vec_<N>) -> [f64; N] {
     a
 }
 
+/// Step from the front `(st.t_f, st.y_f)` until it reaches `seg.stop()`; the step that ends
+/// beyond the call's end `seg.t_out` leaves its continuous extension in `st.dense`.
 pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     st: &mut SolverState<N>,
     sys: &S,
@@ -72,8 +87,9 @@ where
     let scales = sys.scales();
     let rtol = settings.rtol;
     let h_max = settings.h_max;
-    let mut t = st.t;
-    let mut y = st.y;
+    let stop = seg.stop();
+    let mut t = st.t_f;
+    let mut y = st.y_f;
     let mut h = st.h;
     let mut f0 = [0.0; N];
     let mut fa = [0.0; N];
@@ -85,7 +101,7 @@ where
     sys.error_magnitudes(t, &y, &mut m_old);
     let mut rejected_last = false;
     let mut last_error: Option<S::Error> = None;
-    while t < seg.end {
+    while t < stop {
         if *budget == 0 {
             return Err(SolveError::TooManySteps { t });
         }
@@ -170,7 +186,7 @@ where
         let (hc51, hc52, hc53, hc54) = (C51 / hs, C52 / hs, C53 / hs, C54 / hs);
         let (hc61, hc62, hc63, hc64, hc65) = (C61 / hs, C62 / hs, C63 / hs, C64 / hs, C65 / hs);
         let mut fs = [0.0; N];
-        let stages = (|| -> Result<Option<(Vec_<N>, Vec_<N>)>, S::Error> {
+        let stages = (|| -> Result<Option<(Vec_<N>, Vec_<N>, [Vec_<N>; 5])>, S::Error> {
             let solve = |rhs: Vec_<N>| lu.solve(&rhs);
             let k1 = match solve(f0v + f_t * (hs * D1)) {
                 Some(k) => k,
@@ -221,20 +237,20 @@ where
                 Some(k) => k,
                 None => return Ok(None),
             };
-            Ok(Some((y_emb + k6, k6)))
+            Ok(Some((y_emb + k6, k6, [k1, k2, k3, k4, k5])))
         })();
         st.stats.steps += 1;
         st.stats.rhs_evals += 5;
-        let (y_new, err) = match stages {
-            Ok(Some((y_new, k6))) => {
+        let (y_new, err, ks) = match stages {
+            Ok(Some((y_new, k6, ks))) => {
                 let y_new = arr(&y_new);
                 sys.error_magnitudes(t + hs, &y_new, &mut m_new);
-                (y_new, error_norm(&arr(&k6), &m_old, &m_new, rtol))
+                (y_new, error_norm(&arr(&k6), &m_old, &m_new, rtol), Some(ks))
             }
-            Ok(None) => (y, f64::NAN),
+            Ok(None) => (y, f64::NAN, None),
             Err(error) => {
                 last_error = Some(error);
-                (y, f64::NAN)
+                (y, f64::NAN, None)
             }
         };
         if !err.is_finite() {
@@ -266,7 +282,23 @@ where
                 st.err_acc = err.max(1e-2);
                 h = h_new;
             }
-            t = if landing { seg.end } else { t + hs };
+            let t_new = if landing { seg.end } else { t + hs };
+            if let (true, Some(k)) = (t_new > seg.t_out, ks) {
+                // The call ends inside this step: keep its continuous extension.
+                let d = &mut st.dense;
+                d.kind = DenseKind::Rosenbrock;
+                d.t0 = t;
+                d.h = hs;
+                for i in 0..N {
+                    d.c[0][i] = y[i];
+                    d.c[1][i] = y_new[i];
+                    d.c[2][i] =
+                        H21 * k[0][i] + H22 * k[1][i] + H23 * k[2][i] + H24 * k[3][i] + H25 * k[4][i];
+                    d.c[3][i] =
+                        H31 * k[0][i] + H32 * k[1][i] + H33 * k[2][i] + H34 * k[3][i] + H35 * k[4][i];
+                }
+            }
+            t = t_new;
             y = y_new;
             m_old = m_new;
             need_jac = true;
@@ -278,8 +310,8 @@ where
             rejected_last = true;
         }
     }
-    st.t = t;
-    st.y = y;
+    st.t_f = t;
+    st.y_f = y;
     st.h = h;
     st.f_cache = None;
     Ok(())

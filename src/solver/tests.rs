@@ -142,8 +142,16 @@ fn rosenbrock_is_efficient_on_a_stiff_problem_where_explicit_is_not() {
 
 #[test]
 fn call_intervals_do_not_change_the_result() {
-    for method in [Method::DormandPrince, Method::Rosenbrock] {
-        let s = settings(method, 1e-8);
+    for (method, same_system) in [
+        (Method::DormandPrince, false),
+        (Method::Rosenbrock, false),
+        (Method::DormandPrince, true),
+        (Method::Rosenbrock, true),
+    ] {
+        let s = Settings {
+            same_system,
+            ..settings(method, 1e-8)
+        };
         let mut one = SolverState::new(0.0, [1.0, 0.0]);
         one.integrate_to(&Forced, &s, 7.3).unwrap();
         let mut many = SolverState::new(0.0, [1.0, 0.0]);
@@ -202,55 +210,173 @@ fn breakpoints_are_not_stepped_across() {
 
 #[test]
 fn leaving_the_domain_is_reported_and_the_state_is_kept() {
-    for method in [Method::DormandPrince, Method::Rosenbrock, Method::Rk4] {
+    for (method, same_system) in [
+        (Method::DormandPrince, false),
+        (Method::Rosenbrock, false),
+        (Method::Rk4, false),
+        (Method::DormandPrince, true),
+        (Method::Rosenbrock, true),
+    ] {
         let sys = Ramp {
             t_b: 0.0,
             announce: false,
             y_max: 0.5,
         };
+        let s = Settings {
+            same_system,
+            ..settings(method, 1e-6)
+        };
         let mut st = SolverState::new(0.0, [0.0]);
-        st.integrate_to(&sys, &settings(method, 1e-6), 0.25)
-            .unwrap();
+        st.integrate_to(&sys, &s, 0.25).unwrap();
         let saved = st;
-        match st.integrate_to(&sys, &settings(method, 1e-6), 1.0) {
+        match st.integrate_to(&sys, &s, 1.0) {
             Err(SolveError::Domain { t, error }) => {
                 assert_eq!(error, "y beyond y_max");
                 assert!(t > 0.25 && t <= 0.5 + 1e-9, "{method:?}: at {t}");
             }
             other => panic!("{method:?}: {other:?}"),
         }
-        assert_eq!(
-            (st.t, st.y, st.h),
-            (saved.t, saved.y, saved.h),
-            "{method:?}"
-        );
+        assert_eq!(st, saved, "{method:?}");
         // Still usable afterwards.
-        st.integrate_to(&sys, &settings(method, 1e-6), 0.4).unwrap();
+        st.integrate_to(&sys, &s, 0.4).unwrap();
         assert!((st.y[0] - 0.4).abs() < 1e-12);
     }
 }
 
 #[test]
 fn state_round_trips_through_plain_f64s() {
-    let s = settings(Method::DormandPrince, 1e-6);
-    let mut a = SolverState::new(0.0, [1.0, 0.0]);
-    a.integrate_to(&Forced, &s, 1.234).unwrap();
-    let img = a.to_f64s();
-    assert_eq!(img.len(), STATE_HEADER_LEN + 2);
-    let mut b = SolverState::<2>::from_f64s(&img).unwrap();
-    a.integrate_to(&Forced, &s, 3.0).unwrap();
-    b.integrate_to(&Forced, &s, 3.0).unwrap();
-    assert_eq!(a.y, b.y, "restored state must continue bit-identically");
-    assert_eq!(a.h, b.h);
-    assert!(SolverState::<2>::from_f64s(&img[..6]).is_none());
-    let mut bad = img.clone();
-    bad[5] = f64::NAN;
-    assert!(SolverState::<2>::from_f64s(&bad).is_none());
-    let mut bad = img;
-    bad[1] = -1.0;
-    assert!(SolverState::<2>::from_f64s(&bad).is_none());
+    for (method, same_system) in [
+        (Method::DormandPrince, false),
+        (Method::DormandPrince, true),
+        (Method::Rosenbrock, true),
+        (Method::Rk4, false),
+    ] {
+        let s = Settings {
+            same_system,
+            ..settings(method, 1e-6)
+        };
+        let mut a = SolverState::new(0.0, [1.0, 0.0]);
+        a.integrate_to(&Forced, &s, 1.234).unwrap();
+        if same_system {
+            assert!(a.t_f > a.t, "{method:?}: the last step ran past the call's end");
+        }
+        let img = a.to_f64s();
+        assert_eq!(img.len(), state_image_len(2));
+        let mut b = SolverState::<2>::from_f64s(&img).unwrap();
+        assert_eq!(b.to_f64s(), img);
+        for k in 1..=100 {
+            let t = 1.234 + k as f64 * 0.0177;
+            a.integrate_to(&Forced, &s, t).unwrap();
+            b.integrate_to(&Forced, &s, t).unwrap();
+        }
+        assert_eq!(a.y, b.y, "{method:?}: restored state must continue bit-identically");
+        assert_eq!((a.h, a.t_f, a.y_f), (b.h, b.t_f, b.y_f));
+        assert!(SolverState::<2>::from_f64s(&img[..img.len() - 1]).is_none());
+        let mut bad = img.clone();
+        bad[STATE_HEADER_LEN] = f64::NAN;
+        assert!(SolverState::<2>::from_f64s(&bad).is_none());
+        let mut bad = img.clone();
+        bad[1] = -1.0;
+        assert!(SolverState::<2>::from_f64s(&bad).is_none());
+        // A front behind the reported point, or ahead of it without an extension.
+        let mut bad = img.clone();
+        bad[5] = bad[0] - 0.1;
+        assert!(SolverState::<2>::from_f64s(&bad).is_none());
+        let mut bad = img.clone();
+        bad[5] = bad[0] + 0.1;
+        bad[6] = 0.0;
+        assert!(SolverState::<2>::from_f64s(&bad).is_none());
+        let mut bad = img;
+        bad[6] = 3.0;
+        assert!(SolverState::<2>::from_f64s(&bad).is_none());
+    }
 }
 
+/// The continuous extensions, sampled at 1 ms calls far shorter than the natural step, stay
+/// within the tolerance of the exact solution; most calls take no step at all.
+#[test]
+fn continuous_extension_meets_tolerance_between_steps() {
+    for (method, tol, max_steps) in [
+        (Method::DormandPrince, 1e-6, 400),
+        (Method::DormandPrince, 1e-9, 2000),
+        (Method::Rosenbrock, 1e-6, 400),
+        (Method::Rosenbrock, 1e-9, 2000),
+    ] {
+        let s = Settings {
+            same_system: true,
+            ..settings(method, tol)
+        };
+        let mut st = SolverState::new(0.0, [1.0, 0.0]);
+        let mut worst: f64 = 0.0;
+        for k in 1..=10_000 {
+            let t = k as f64 * 1e-3;
+            st.integrate_to(&Forced, &s, t).unwrap();
+            assert_eq!(st.t, t);
+            assert!(st.t_f >= t);
+            worst = worst.max((st.y[0] - forced_exact(t)).abs());
+        }
+        assert!(worst < 5.0 * tol, "{method:?} rtol {tol}: worst error {worst:e}");
+        assert!(st.stats.steps < max_steps, "{method:?}: {} steps", st.stats.steps);
+        assert!(
+            st.stats.interpolated_calls > 10_000 - st.stats.steps,
+            "{method:?}: {} calls interpolated",
+            st.stats.interpolated_calls
+        );
+    }
+}
+
+/// Without `same_system` the front is discarded: the call restarts from the reported point
+/// exactly as a fresh state with the same controller memory would.
+#[test]
+fn a_changed_system_restarts_from_the_reported_point() {
+    for method in [Method::DormandPrince, Method::Rosenbrock] {
+        let cont = Settings {
+            same_system: true,
+            ..settings(method, 1e-6)
+        };
+        let mut st = SolverState::new(0.0, [1.0, 0.0]);
+        st.integrate_to(&Forced, &cont, 0.5).unwrap();
+        assert!(st.t_f > 0.5, "{method:?}");
+        let mut fresh = SolverState::new(st.t, st.y);
+        (fresh.h, fresh.err_old, fresh.h_acc, fresh.err_acc) =
+            (st.h, st.err_old, st.h_acc, st.err_acc);
+        let changed = settings(method, 1e-6);
+        st.integrate_to(&Forced, &changed, 0.75).unwrap();
+        fresh.integrate_to(&Forced, &changed, 0.75).unwrap();
+        assert_eq!(st.y, fresh.y, "{method:?}");
+        // Landed exactly: no front ahead.
+        assert_eq!((st.t_f, st.y_f), (0.75, st.y), "{method:?}");
+    }
+}
+
+/// The front never passes a breakpoint nor runs a step longer than h_max.
+#[test]
+fn the_front_stops_at_breakpoints_and_respects_h_max() {
+    for method in [Method::DormandPrince, Method::Rosenbrock] {
+        let sys = Ramp {
+            t_b: 0.3,
+            announce: true,
+            y_max: f64::INFINITY,
+        };
+        let s = Settings {
+            same_system: true,
+            h_max: 0.05,
+            ..settings(method, 1e-6)
+        };
+        let mut st = SolverState::new(0.0, [0.0]);
+        for k in 1..=100 {
+            let t = k as f64 * 0.01;
+            st.integrate_to(&sys, &s, t).unwrap();
+            if t < 0.3 {
+                assert!(st.t_f <= 0.3, "{method:?}: front {} past the breakpoint", st.t_f);
+            }
+            assert!(st.t_f - t < 0.05 && st.dense.h <= 0.05, "{method:?}");
+            let exact = (t - 0.3).max(0.0);
+            assert!((st.y[0] - exact).abs() < 1e-12, "{method:?}: {} at {t}", st.y[0]);
+        }
+        assert_eq!(st.stats.rejected, 0, "{method:?}");
+    }
+}
 #[test]
 fn invalid_requests_are_rejected() {
     let mut st = SolverState::new(1.0, [1.0, 0.0]);

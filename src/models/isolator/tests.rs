@@ -36,7 +36,8 @@ fn default_experiment_runs_ten_seconds_and_matches_the_physics() {
     });
     use gen::real as r;
     let z = v.reals[r::Z_P];
-    // The physics integrated directly with the same settings (h_max = 10 ms).
+    // The physics integrated directly with the same settings (h_max = 10 ms; the analytic
+    // excitation makes every call continue the same system).
     let iso = IsolatorPhysics::new(
         500.0,
         &crate::physics::strut::StrutParams::default(),
@@ -53,6 +54,7 @@ fn default_experiment_runs_ten_seconds_and_matches_the_physics() {
     let s = Settings {
         rtol: 1e-6,
         h_max: 0.01,
+        same_system: true,
         ..Settings::default()
     };
     let mut st = SolverState::new(0.0, [0.0; 2]);

@@ -80,14 +80,17 @@ fn at_rest_nothing_moves() {
     ] {
         let i = iso(fluid, spring, |_| {});
         for method in [Method::DormandPrince, Method::Rosenbrock, Method::Rk4] {
-            let s = Settings {
-                method,
-                h_rk4: 1e-3,
-                ..Settings::default()
-            };
-            let tr = trajectory(&i, &Excitation::None, &s, 10.0, 0.01);
-            let worst = tr.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
-            assert!(worst < 1e-12, "{fluid:?} {spring:?} {method:?}: {worst:e}");
+            for same_system in [false, true] {
+                let s = Settings {
+                    method,
+                    h_rk4: 1e-3,
+                    same_system,
+                    ..Settings::default()
+                };
+                let tr = trajectory(&i, &Excitation::None, &s, 10.0, 0.01);
+                let worst = tr.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+                assert!(worst < 1e-12, "{fluid:?} {spring:?} {method:?}: {worst:e}");
+            }
         }
     }
 }
@@ -118,9 +121,17 @@ fn rk4_and_adaptive_agree() {
 
 #[test]
 fn call_intervals_agree_within_tolerance() {
-    for fluid in [Fluid::Incompressible, Fluid::Compressible] {
+    for (fluid, same_system) in [
+        (Fluid::Incompressible, false),
+        (Fluid::Compressible, false),
+        (Fluid::Incompressible, true),
+        (Fluid::Compressible, true),
+    ] {
         let i = iso(fluid, Spring::Hydropneumatic, |_| {});
-        let s = adaptive(&i, 1e-6);
+        let s = Settings {
+            same_system,
+            ..adaptive(&i, 1e-6)
+        };
         let one = trajectory(&i, &HARMONIC, &s, 10.0, 10.0);
         let many = trajectory(&i, &HARMONIC, &s, 10.0, 0.01);
         let odd = trajectory(&i, &HARMONIC, &s, 10.0, 0.0073);
@@ -139,6 +150,27 @@ fn call_intervals_agree_within_tolerance() {
             let a = many.iter().find(|p| (p.0 - t).abs() < 1e-9).unwrap().1;
             let b = odd.iter().find(|p| (p.0 - t).abs() < 1e-9).unwrap().1;
             assert!((a - b).abs() < 5e-7, "{fluid:?} at {t}: {:e}", a - b);
+        }
+    }
+}
+
+/// Over the whole trajectory, reported at every call (stepped onto, or interpolated when the
+/// steps run past the calls), the error stays within the budget of 1e-5 of the 0.05 m
+/// amplitude against a tight-tolerance reference.
+#[test]
+fn trajectory_matches_a_tight_reference() {
+    for (fluid, rtol_ref) in [(Fluid::Incompressible, 1e-12), (Fluid::Compressible, 1e-10)] {
+        let i = iso(fluid, Spring::Hydropneumatic, |_| {});
+        for dt in [0.01, 0.001] {
+            let reference = trajectory(&i, &HARMONIC, &adaptive(&i, rtol_ref), 4.0, dt);
+            for same_system in [false, true] {
+                let s = Settings {
+                    same_system,
+                    ..adaptive(&i, 1e-6)
+                };
+                let d = max_diff(&trajectory(&i, &HARMONIC, &s, 4.0, dt), &reference);
+                assert!(d < 5e-7, "{fluid:?} dt {dt} same_system {same_system}: {d:e}");
+            }
         }
     }
 }
