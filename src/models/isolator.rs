@@ -71,6 +71,9 @@ pub struct Isolator {
     /// Inputs (z_o, v_o, a_o).
     held: HeldInputs<3>,
     watch: Watch,
+    /// Outputs at the current state with the held inputs, evaluated once per step (not
+    /// serialised: re-evaluating them gives the same bits).
+    current: Option<IsolatorOutputs>,
 }
 
 /// Time step of the central differences of `output_derivative`, s.
@@ -130,26 +133,41 @@ impl Isolator {
             .current([r[gen::real::Z_O], r[gen::real::V_O], r[gen::real::A_O]])
     }
 
-    /// Base motion at the state's time `t` shifted by `dt`.
-    fn base_at(&self, values: &Values, dt: f64) -> BaseState {
+    /// Base motion at the time of `state` shifted by `dt`, the inputs being `u` (with
+    /// derivatives `der`) when the excitation comes from them.
+    fn base_at(&self, state: &State, u: [f64; 3], der_a: f64, dt: f64) -> BaseState {
         match &self.excitation {
-            Some(e) => e.at(self.state.t() + dt),
-            None => {
-                let u = self.inputs_now(values);
-                BaseState {
-                    z: u[0] + u[1] * dt,
-                    v: u[1] + u[2] * dt,
-                    a: u[2] + self.held.der[2] * dt,
-                }
-            }
+            Some(e) => e.at(state.t() + dt),
+            None => BaseState {
+                z: u[0] + u[1] * dt,
+                v: u[1] + u[2] * dt,
+                a: u[2] + der_a * dt,
+            },
         }
     }
 
-    /// Outputs with the state moved `dt` along its derivative.
+    /// Outputs of the current state with the inputs of the store, moved `dt` along the
+    /// derivative.
     fn eval(&self, values: &Values, dt: f64) -> Result<IsolatorOutputs, DomainError> {
-        let b0 = self.base_at(values, 0.0);
-        let b = self.base_at(values, dt);
-        match &self.state {
+        self.eval_state(&self.state, self.inputs_now(values), self.held.der[2], dt)
+    }
+
+    /// Outputs of `state` with inputs `u` (see [`Isolator::base_at`]), moved `dt` along its
+    /// derivative.
+    fn eval_state(
+        &self,
+        state: &State,
+        u: [f64; 3],
+        der_a: f64,
+        dt: f64,
+    ) -> Result<IsolatorOutputs, DomainError> {
+        let b0 = self.base_at(state, u, der_a, 0.0);
+        let b = if dt == 0.0 {
+            b0
+        } else {
+            self.base_at(state, u, der_a, dt)
+        };
+        match state {
             State::OneDof(st) => {
                 let mut y = st.y;
                 if dt != 0.0 {
@@ -175,6 +193,15 @@ impl Isolator {
                 self.iso.outputs_compressible(&y, &b)
             }
         }
+    }
+
+    /// The outputs evaluated at the last step hold while the store's inputs are those the
+    /// step was taken with (the analytic excitation does not read them).
+    fn cached_outputs(&self, values: &Values) -> Option<IsolatorOutputs> {
+        let r = &values.reals;
+        let unchanged = self.excitation.is_some()
+            || [r[gen::real::Z_O], r[gen::real::V_O], r[gen::real::A_O]] == self.held.raw;
+        self.current.filter(|_| unchanged)
     }
 }
 
@@ -208,11 +235,10 @@ impl Model for Isolator {
             log.warning(w);
         }
         let excitation = excitation_from(values)?;
-        let mut settings = solver_settings!(gen, values, experiment, iso.is_compressible())?;
+        let settings = solver_settings!(gen, values, experiment, iso.is_compressible())?;
         if iso.is_compressible() {
             crate::models::strut::warn_rk4_stability(&iso.strut, &settings, log);
         }
-        settings.same_system = excitation.is_some();
         let t0 = experiment.start_time;
         let state = if iso.is_compressible() {
             State::Compressible(SolverState::new(t0, iso.rest_state_compressible()))
@@ -232,11 +258,13 @@ impl Model for Isolator {
                 der: [0.0; 3],
             },
             watch: Watch::default(),
+            current: None,
         };
         let o = model
             .eval(values, 0.0)
             .map_err(|e| ModelError::error(format!("at the initial state: {e}")))?;
         model.watch.update(t0, &o.strut, log);
+        model.current = Some(o);
         Ok(model)
     }
 
@@ -244,7 +272,7 @@ impl Model for Isolator {
         &mut self,
         t: f64,
         h: f64,
-        values: &Values,
+        _values: &Values,
         inputs: &InputSignal<'_>,
         log: &mut dyn Log,
     ) -> Result<(), ModelError> {
@@ -284,37 +312,44 @@ impl Model for Isolator {
                 })
             }
         };
+        // The same system as in the last step: the analytic excitation, or inputs that are
+        // the exact continuation of the last step's (values at the step's end, same
+        // derivatives). Then the integration continues from its front.
+        let settings = Settings {
+            same_system: self.excitation.is_some()
+                || (raw == self.held.end && der == self.held.der),
+            ..self.settings
+        };
         let mut state = self.state;
         match &mut state {
             State::OneDof(st) => {
                 st.t = t;
-                st.integrate_to(&Isolator1Dof::new(&self.iso, &base), &self.settings, t_end)
+                st.integrate_to(&Isolator1Dof::new(&self.iso, &base), &settings, t_end)
                     .map_err(solve_error)?;
             }
             State::Compressible(st) => {
                 st.t = t;
                 st.integrate_to(
                     &IsolatorCompressible::new(&self.iso, &base),
-                    &self.settings,
+                    &settings,
                     t_end,
                 )
                 .map_err(solve_error)?;
             }
         }
-        let mut next = self.clone();
-        next.state = state;
-        next.held = HeldInputs { raw, end, der };
-        let o = next
-            .eval(values, 0.0)
+        let o = self
+            .eval_state(&state, end, der[2], 0.0)
             .map_err(|e| ModelError::discard(format!("at t = {t_end} s: {e}")))?;
-        next.watch.update(t_end, &o.strut, log);
-        *self = next;
+        self.state = state;
+        self.held = HeldInputs { raw, end, der };
+        self.current = Some(o);
+        self.watch.update(t_end, &o.strut, log);
         Ok(())
     }
 
     fn outputs(&self, values: &mut Values) {
         use gen::real as r;
-        let Ok(o) = self.eval(values, 0.0) else {
+        let Some(o) = self.cached_outputs(values).or_else(|| self.eval(values, 0.0).ok()) else {
             return;
         };
         write_strut_outputs!(gen, values, &o.strut, o.s, o.v);
@@ -378,6 +413,7 @@ impl Model for Isolator {
         self.state = state;
         self.held = held;
         self.watch = watch;
+        self.current = None;
         Ok(())
     }
 }

@@ -466,9 +466,15 @@ impl Model for Strut {
                 strut: &self.strut,
                 motion: &motion,
             };
+            // Inputs that continue the last step's extrapolation exactly (held at rest, or
+            // a host setting consistent derivatives): the integration continues from its front.
+            let settings = Settings {
+                same_system: raw == self.held.end && der == self.held.der,
+                ..self.settings
+            };
             fluid_state.t = t;
             fluid_state
-                .integrate_to(&ode, &self.settings, t_end)
+                .integrate_to(&ode, &settings, t_end)
                 .map_err(solve_error)?;
         }
         let o = self.eval(end, &fluid_state.y).map_err(|e| {

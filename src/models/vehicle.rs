@@ -17,7 +17,7 @@ use crate::physics::vehicle::geometry::{yw, VehicleGeometry, N_DOF, N_STATIONS, 
 use crate::physics::vehicle::hp_station::Sizing;
 use crate::physics::vehicle::mass_matrix::Inertia;
 use crate::physics::vehicle::ode::{OrificeInput, VehicleOde, N_MAX};
-use crate::physics::vehicle::terrain::{Bump, Drive, Harmonic, RoadInput, Terrain};
+use crate::physics::vehicle::terrain::{Bump, Crossings, Drive, Harmonic, RoadInput, Terrain};
 use crate::physics::vehicle::torsion_bar::TorsionBar;
 use crate::physics::vehicle::track::TrackParams;
 use crate::physics::vehicle::{StationDomainError, StationKind, StationState, Vehicle as VehiclePhysics};
@@ -76,8 +76,9 @@ const CAV_OUT: [usize; N_STATIONS] = [
 /// Arm rotation beyond which the small-angle model is far outside its validity (N20).
 pub const THETA_WARN: f64 = 0.6;
 
-/// Version of the serialized dynamic state.
-const STATE_VERSION: u64 = 1;
+/// Version of the serialized dynamic state (2: the integration front and its continuous
+/// extension, the forward acceleration).
+const STATE_VERSION: u64 = 2;
 
 /// Mechanical states only (no compressible strut).
 const N_SMALL: usize = N_MECH;
@@ -118,6 +119,8 @@ pub struct Vehicle {
     x: f64,
     /// Forward speed, terrain input and orifice factors at the current time (for the outputs).
     v_x: f64,
+    /// Forward acceleration (the derivative of the v_x input) during the last step.
+    a_x: f64,
     road: RoadInput,
     orifice: OrificeInput,
     warned_theta: bool,
@@ -365,11 +368,19 @@ impl Vehicle {
     }
 
     /// Integrate from the current time to `t_end` with the given step inputs.
-    fn advance(&mut self, t_end: f64, drive: Drive, road: RoadInput, orifice: OrificeInput, breaks: &[f64]) -> Result<(), ModelError> {
+    fn advance(
+        &mut self,
+        t_end: f64,
+        settings: &Settings,
+        drive: Drive,
+        road: RoadInput,
+        orifice: OrificeInput,
+        breaks: &[f64],
+    ) -> Result<(), ModelError> {
         let ode = VehicleOde { vehicle: &self.phys, terrain: &self.terrain, drive, road, orifice, breaks };
         match &mut self.integ {
-            Integ::Small(s) => s.integrate_to(&ode, &self.settings, t_end).map_err(domain_message),
-            Integ::Full(s) => s.integrate_to(&ode, &self.settings, t_end).map_err(domain_message),
+            Integ::Small(s) => s.integrate_to(&ode, settings, t_end).map_err(domain_message),
+            Integ::Full(s) => s.integrate_to(&ode, settings, t_end).map_err(domain_message),
         }
     }
 }
@@ -425,6 +436,7 @@ impl Model for Vehicle {
             integ,
             x: 0.0,
             v_x,
+            a_x: 0.0,
             road,
             orifice,
             warned_theta: false,
@@ -480,16 +492,35 @@ impl Model for Vehicle {
                 return Err(ModelError::error(format!("y_R[{}] = {} m (derivative {}) is not finite", i + 1, road.y[i], road.dy[i])));
             }
         }
+        // The same system as in the last step: the inputs are the exact continuation of the
+        // last step's (the speed, and the orifice factors and terrain inputs where they are
+        // used, at their extrapolated values with the same derivatives; the bump and the
+        // harmonic terrain are internal). Then the integration continues from its front and its
+        // last step may run up to h_max past the step's end, so the breakpoints and the orifice
+        // factors' positivity are taken over that horizon.
+        let hp = |i: usize| matches!(self.phys.stations[i], StationModel::Hydropneumatic(..));
+        let (u_prev, y_prev) = (self.orifice.at(t), self.road.at(t));
+        let mut continues = v_c == self.v_x
+            && a_c == self.a_x
+            && (0..N_STATIONS).all(|i| !hp(i) || (orifice.u[i] == u_prev[i] && orifice.du[i] == self.orifice.du[i]))
+            && (self.terrain != Terrain::Input || (road.y == y_prev && road.dy == self.road.dy));
+        let horizon = h + self.settings.h_max;
+        if continues {
+            let u_far = orifice.at(t + horizon);
+            continues = (0..N_STATIONS).all(|i| !hp(i) || u_far[i] > 0.0);
+        }
+        let settings = Settings { same_system: continues, ..self.settings };
         let drive = Drive { t_c: t, x_c: self.x, v_c, a_c };
         // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18).
         let breaks = match &self.terrain {
-            Terrain::Bump(b) => drive.crossing_times(h, &b.event_distances()),
-            _ => Vec::new(),
+            Terrain::Bump(b) => drive.crossing_times(if continues { horizon } else { h }, &b.event_distances()),
+            _ => Crossings::default(),
         };
-        let before = (self.integ, self.x, self.v_x, self.road, self.orifice);
-        self.advance(t + h, drive, road, orifice, &breaks)?;
+        let before = (self.integ, self.x, self.v_x, self.a_x, self.road, self.orifice);
+        self.advance(t + h, &settings, drive, road, orifice, &breaks)?;
         self.x = drive.distance(t + h);
         self.v_x = drive.speed(t + h);
+        self.a_x = a_c;
         self.road = road;
         self.orifice = orifice;
         match self.evaluate_now() {
@@ -499,7 +530,7 @@ impl Model for Vehicle {
             }
             Err(e) => {
                 // Commit only a state whose outputs can be evaluated.
-                (self.integ, self.x, self.v_x, self.road, self.orifice) = before;
+                (self.integ, self.x, self.v_x, self.a_x, self.road, self.orifice) = before;
                 return Err(ModelError::discard(format!("at t = {} s the {e}", t + h)));
             }
         }
@@ -612,6 +643,7 @@ impl Model for Vehicle {
         }
         state_bytes::put_f64(out, self.x);
         state_bytes::put_f64(out, self.v_x);
+        state_bytes::put_f64(out, self.a_x);
         state_bytes::put_f64(out, self.road.t_c);
         for i in 0..N_STATIONS {
             state_bytes::put_f64(out, self.road.y[i]);
@@ -636,8 +668,8 @@ impl Model for Vehicle {
         let expect = self.integ.to_f64s().len();
         if n != expect {
             return Err(ModelError::error(format!(
-                "serialized vehicle state has {n} numbers, this configuration has {expect} (N = {} states + {STATE_HEADER_LEN})",
-                expect - STATE_HEADER_LEN
+                "serialized vehicle state has {n} numbers, this configuration has {expect} (integrator image of N = {} states)",
+                (expect - STATE_HEADER_LEN) / 8
             )));
         }
         let mut img = vec![0.0; n];
@@ -646,6 +678,7 @@ impl Model for Vehicle {
         }
         let x = rd.f64()?;
         let v_x = rd.f64()?;
+        let a_x = rd.f64()?;
         let mut road = RoadInput { t_c: rd.f64()?, y: [0.0; N_STATIONS], dy: [0.0; N_STATIONS] };
         for i in 0..N_STATIONS {
             road.y[i] = rd.f64()?;
@@ -664,13 +697,14 @@ impl Model for Vehicle {
             Integ::Small(_) => Integ::Small(SolverState::from_f64s(&img).ok_or_else(corrupted)?),
             Integ::Full(_) => Integ::Full(SolverState::from_f64s(&img).ok_or_else(corrupted)?),
         };
-        let scalars = [x, v_x, road.t_c, orifice.t_c];
+        let scalars = [x, v_x, a_x, road.t_c, orifice.t_c];
         if scalars.iter().chain(&road.y).chain(&road.dy).chain(&orifice.u).chain(&orifice.du).any(|v| !v.is_finite()) {
             return Err(ModelError::error("serialized vehicle state holds non-finite numbers"));
         }
         self.integ = integ;
         self.x = x;
         self.v_x = v_x;
+        self.a_x = a_x;
         self.road = road;
         self.orifice = orifice;
         self.warned_theta = warned_theta;
@@ -820,6 +854,53 @@ mod tests {
         }
         assert_eq!(a.state(), b.state());
         assert!(b.read_state(&blob[..blob.len() - 3]).is_err());
+    }
+
+    /// Hull bounce, pitch and wheel 1 every 10 ms over the 0.3048 m bump at 6.94 m/s, for
+    /// communication step `h` and tolerance `rtol`.
+    fn bump_trajectory(kinds: [i32; 5], h: f64, rtol: f64) -> Vec<[f64; 3]> {
+        let mut v = values();
+        for (slot, k) in KIND_SLOTS.iter().zip(kinds) {
+            v.integers[*slot] = k;
+        }
+        v.reals[real::TERRAIN_R_B] = 0.3048;
+        v.reals[real::V_X] = 6.94;
+        let exp = Experiment { tolerance: rtol, ..experiment() };
+        let mut m = Vehicle::initialize(&v, &exp, &mut NoLog).unwrap();
+        let ders = vec![0.0; v.reals.len()];
+        let mut out = v.clone();
+        let per = (0.01 / h).round() as usize;
+        let mut traj = Vec::new();
+        for k in 0..(2.0 / h).round() as usize {
+            let t = k as f64 * h;
+            let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+            m.do_step(t, h, &v, &inputs, &mut NoLog).unwrap();
+            if (k + 1) % per == 0 {
+                m.outputs(&mut out);
+                traj.push([out.reals[real::Y_H], out.reals[real::PHI_H], out.reals[real::WHEEL_1_Y]]);
+            }
+        }
+        traj
+    }
+
+    #[test]
+    fn communication_steps_agree_within_tolerance_over_the_bump() {
+        // 1 ms and 10 ms steps (the integrator's steps running past the communication points,
+        // the outputs interpolated) against a tight-tolerance run. The global error at rtol
+        // 1e-6 over this run is ~2e-5 m on motions of 0.1-0.3 m (measured; the same when every
+        // step lands on the communication points, and ten times smaller at rtol 1e-7).
+        for kinds in [[2, 1, 1, 1, 2], [3, 1, 1, 1, 3]] {
+            let reference = bump_trajectory(kinds, 1e-3, 1e-10);
+            for h in [1e-3, 1e-2] {
+                let traj = bump_trajectory(kinds, h, 1e-6);
+                let worst = traj
+                    .iter()
+                    .zip(&reference)
+                    .flat_map(|(a, b)| (0..3).map(move |j| (a[j] - b[j]).abs()))
+                    .fold(0.0, f64::max);
+                assert!(worst < 5e-5, "{kinds:?}, h = {h}: {worst:e}");
+            }
+        }
     }
 
     #[test]

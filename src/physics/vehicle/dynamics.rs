@@ -462,7 +462,7 @@ mod tests {
             let drive = Drive { t_c: t, x_c: v_x * t, v_c: v_x, a_c: 0.0 };
             let breaks = match terrain {
                 Terrain::Bump(b) => drive.crossing_times(h_comm, &b.event_distances()),
-                _ => Vec::new(),
+                _ => Default::default(),
             };
             let ode = VehicleOde { vehicle: v, terrain, drive, road: RoadInput::FLAT, orifice: OrificeInput::OPEN, breaks: &breaks };
             s.integrate_to(&ode, &settings, (k + 1) as f64 * h_comm).unwrap();

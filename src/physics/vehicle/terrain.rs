@@ -177,11 +177,12 @@ impl Drive {
         self.v_c + self.a_c * (t - self.t_c)
     }
 
-    /// Every time in (t_c, t_c + h) at which the distance travelled equals one of `marks`,
-    /// ascending — the breakpoints of the step (distance events become time events because
-    /// the speed is known over the step).
-    pub fn crossing_times(&self, h: f64, marks: &[f64]) -> Vec<f64> {
-        let mut out = Vec::new();
+    /// Every time in (t_c, t_c + h) at which the distance travelled equals one of `marks` (at
+    /// most [`Crossings::CAPACITY`]/2 of them), ascending — the breakpoints of the step
+    /// (distance events become time events because the speed is known over the step).
+    pub fn crossing_times(&self, h: f64, marks: &[f64]) -> Crossings {
+        assert!(2 * marks.len() <= Crossings::CAPACITY, "too many distance marks");
+        let mut out = Crossings::default();
         for &m in marks {
             // x_c + v τ + ½ a τ² = m  ⇔  ½ a τ² + v τ − (m − x_c) = 0.
             let c = self.x_c - m;
@@ -210,9 +211,51 @@ impl Drive {
                 }
             }
         }
-        out.sort_by(f64::total_cmp);
-        out.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * x.abs().max(1.0));
+        out.sort_dedup();
         out
+    }
+}
+
+/// Breakpoint times of a step, ascending, without allocation (a step computes them anew).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossings {
+    times: [f64; Crossings::CAPACITY],
+    len: usize,
+}
+
+impl Crossings {
+    /// Two crossings (a speed reversal) of each of the bump's 3 marks per wheel.
+    pub const CAPACITY: usize = 6 * N_STATIONS;
+
+    fn push(&mut self, t: f64) {
+        self.times[self.len] = t;
+        self.len += 1;
+    }
+
+    fn sort_dedup(&mut self) {
+        let v = &mut self.times[..self.len];
+        v.sort_unstable_by(f64::total_cmp);
+        let mut n = 0;
+        for i in 0..v.len() {
+            if n == 0 || (v[i] - v[n - 1]).abs() > 1e-12 * v[i].abs().max(1.0) {
+                v[n] = v[i];
+                n += 1;
+            }
+        }
+        self.len = n;
+    }
+}
+
+impl Default for Crossings {
+    fn default() -> Self {
+        Crossings { times: [0.0; Crossings::CAPACITY], len: 0 }
+    }
+}
+
+impl std::ops::Deref for Crossings {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.times[..self.len]
     }
 }
 
