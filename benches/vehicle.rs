@@ -9,6 +9,7 @@ use std::time::Instant;
 use criterion::{criterion_group, criterion_main, Criterion};
 use hydropneumatic::model::{Experiment, InputSignal, Model, NoLog, Values};
 use hydropneumatic::models::vehicle::{gen, Vehicle};
+use hydropneumatic::solver::Stats;
 
 const T_END: f64 = 5.0;
 const H: f64 = 1e-3;
@@ -31,8 +32,9 @@ fn configured(kinds: [i32; 5]) -> Values {
     v
 }
 
-/// One 5 s run; returns the final hull bounce so that the work cannot be optimised away.
-fn run(values: &Values) -> f64 {
+/// One 5 s run; returns the final hull bounce so that the work cannot be optimised away, and
+/// the integrator's counters.
+fn run(values: &Values) -> (f64, Stats) {
     let exp = Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: Some(T_END) };
     let mut m = Vehicle::initialize(values, &exp, &mut NoLog).expect("valid configuration");
     let ders = vec![0.0; values.reals.len()];
@@ -44,7 +46,7 @@ fn run(values: &Values) -> f64 {
         m.do_step(t, H, values, &inputs, &mut NoLog).expect("step");
         m.outputs(&mut out);
     }
-    out.reals[gen::real::Y_H]
+    (out.reals[gen::real::Y_H], m.solver_stats())
 }
 
 fn bench(c: &mut Criterion) {
@@ -59,14 +61,29 @@ fn bench(c: &mut Criterion) {
     for (name, kinds) in configs {
         let values = configured(kinds);
         group.bench_function(name, |b| b.iter(|| black_box(run(black_box(&values)))));
-        // The headline figure, from a few timed runs after criterion's own measurement.
-        let reps = 10;
-        let start = Instant::now();
+        // The headline figure, from timed runs after criterion's own measurement: the best one
+        // (the machine is shared) and the mean.
+        let reps = 20;
+        let (mut best, mut total, mut stats) = (f64::INFINITY, 0.0, Stats::default());
         for _ in 0..reps {
-            black_box(run(&values));
+            let start = Instant::now();
+            stats = black_box(run(&values)).1;
+            let wall = start.elapsed().as_secs_f64();
+            best = best.min(wall);
+            total += wall;
         }
-        let wall = start.elapsed().as_secs_f64() / reps as f64;
-        println!("{name}: {:.0} simulated s per wall s ({:.3} ms per 5 s run)", T_END / wall, wall * 1e3);
+        let mean = total / reps as f64;
+        println!(
+            "{name}: {:.0} simulated s per wall s (best of {reps}: {:.3} ms per 5 s run; mean {:.0}x); \
+             {} steps, {} rejected, {} right-hand sides, {} of 5000 steps interpolated",
+            T_END / best,
+            best * 1e3,
+            T_END / mean,
+            stats.steps,
+            stats.rejected,
+            stats.rhs_evals,
+            stats.interpolated_calls
+        );
     }
     group.finish();
 }

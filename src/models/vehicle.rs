@@ -21,7 +21,7 @@ use crate::physics::vehicle::terrain::{Bump, Crossings, Drive, Harmonic, RoadInp
 use crate::physics::vehicle::torsion_bar::TorsionBar;
 use crate::physics::vehicle::track::TrackParams;
 use crate::physics::vehicle::{StationDomainError, StationKind, StationState, Vehicle as VehiclePhysics};
-use crate::solver::{Method, SolveError, Settings, SolverState, STATE_HEADER_LEN};
+use crate::solver::{Method, SolveError, Settings, SolverState, Stats, STATE_HEADER_LEN};
 
 /// Generated interface (build.rs from modelDescription/TrackedVehicle.xml).
 pub mod gen {
@@ -314,6 +314,14 @@ impl Vehicle {
     /// Current state y (q, q̇, strut internal states).
     pub fn state(&self) -> &[f64] {
         &self.integ.y()[..self.phys.n_states()]
+    }
+
+    /// The integrator's counters since the start (diagnostics; not part of the FMU state).
+    pub fn solver_stats(&self) -> Stats {
+        match &self.integ {
+            Integ::Small(s) => s.stats,
+            Integ::Full(s) => s.stats,
+        }
     }
 
     /// The physics behind this instance.
@@ -886,9 +894,10 @@ mod tests {
     #[test]
     fn communication_steps_agree_within_tolerance_over_the_bump() {
         // 1 ms and 10 ms steps (the integrator's steps running past the communication points,
-        // the outputs interpolated) against a tight-tolerance run. The global error at rtol
-        // 1e-6 over this run is ~2e-5 m on motions of 0.1-0.3 m (measured; the same when every
-        // step lands on the communication points, and ten times smaller at rtol 1e-7).
+        // the outputs interpolated) against a tight-tolerance run. Measured worst deviation at
+        // rtol 1e-6: 6.5e-6 m conventional, 2.3e-6 m hydropneumatic, on motions of 0.1-0.3 m
+        // (the steps stop short of the arm stops and the damper's break; without that, about
+        // 2e-5 m).
         for kinds in [[2, 1, 1, 1, 2], [3, 1, 1, 1, 3]] {
             let reference = bump_trajectory(kinds, 1e-3, 1e-10);
             for h in [1e-3, 1e-2] {
@@ -898,7 +907,7 @@ mod tests {
                     .zip(&reference)
                     .flat_map(|(a, b)| (0..3).map(move |j| (a[j] - b[j]).abs()))
                     .fold(0.0, f64::max);
-                assert!(worst < 5e-5, "{kinds:?}, h = {h}: {worst:e}");
+                assert!(worst < 2e-5, "{kinds:?}, h = {h}: {worst:e}");
             }
         }
     }

@@ -5,7 +5,7 @@
 //! characteristic continuous at ±v_break. Force positive when it pushes the mounts apart, so it
 //! opposes compression (δ̇ > 0) and extension (δ̇ < 0) alike.
 
-use super::ParamError;
+use super::{kink_ahead, ParamError};
 
 /// Table 4.2 damper data.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,6 +49,28 @@ impl Damper {
         Ok(())
     }
 
+    /// Predicted time (s) until the compression rate `v`, changing at `a` = δ̈, reaches a kink
+    /// of the characteristic: ±v_break, and 0 where the bleed slopes differ. Linear prediction,
+    /// floored at 1 mm/s of change; ∞ when none is ahead. For the integrator's step limit.
+    #[inline]
+    pub fn time_to_kink(&self, v: f64, a: f64) -> f64 {
+        if a == 0.0 {
+            return f64::INFINITY;
+        }
+        let floor = 1e-3 / a.abs();
+        let mut tau = f64::INFINITY;
+        if self.c_blowoff_compression != self.c_bleed_compression {
+            tau = tau.min(kink_ahead(v, a, self.v_break, floor));
+        }
+        if self.c_blowoff_extension != self.c_bleed_extension {
+            tau = tau.min(kink_ahead(v, a, -self.v_break, floor));
+        }
+        if self.c_bleed_compression != self.c_bleed_extension {
+            tau = tau.min(kink_ahead(v, a, 0.0, floor));
+        }
+        tau
+    }
+
     /// Damper force (N) at compression rate `v` = δ̇ (m/s) (N15).
     #[inline]
     pub fn force(&self, v: f64) -> f64 {
@@ -69,6 +91,20 @@ impl Damper {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn time_to_the_break_velocity() {
+        let d = Damper::thesis();
+        // 0.2 m/s accelerating at 10 m/s²: the break at 0.4064 m/s in 0.02064 s.
+        assert!((d.time_to_kink(0.2, 10.0) - 0.02064).abs() < 1e-12);
+        // Decelerating in extension beyond the break: −v_break ahead.
+        assert!((d.time_to_kink(-0.5, 5.0) - (0.5 - 0.4064) / 5.0).abs() < 1e-12);
+        // Equal bleed slopes: v = 0 is no kink, the next one is −v_break.
+        assert!((d.time_to_kink(0.1, -1.0) - 0.5064).abs() < 1e-12);
+        assert_eq!(d.time_to_kink(0.1, 0.0), f64::INFINITY);
+        let asym = Damper { c_bleed_extension: 30_000.0, ..d };
+        assert!((asym.time_to_kink(0.1, -1.0) - 0.1).abs() < 1e-12);
+    }
 
     #[test]
     fn continuous_at_the_break_velocity() {

@@ -261,6 +261,38 @@ impl Vehicle {
         Ok(())
     }
 
+    /// Predicted time (s) from state `y` with derivative `dy` to the next kink of a station's
+    /// force law: a torsion bar reaching its arm stop, a damper its break velocity, a strut its
+    /// friction band edge or stop (linear predictions, see [`TorsionBar::time_to_stop`],
+    /// [`Damper::time_to_kink`], [`crate::physics::strut::Strut::time_to_kink`]). ∞ when none
+    /// is ahead.
+    pub fn time_to_kink(&self, y: &[f64], dy: &[f64]) -> f64 {
+        let (q, qd, qdd) = (&y[..N_DOF], &y[N_DOF..N_MECH], &dy[N_DOF..N_MECH]);
+        let mut tau = f64::INFINITY;
+        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
+            let w = yw(i);
+            match model {
+                StationModel::Conventional(c) => {
+                    let rho = k.rho.eval(q[YH], q[PHI], q[w]);
+                    let rho_dot = k.rho.eval(qd[YH], qd[PHI], qd[w]);
+                    tau = tau.min(c.bar.time_to_stop(rho, rho_dot));
+                    if let Some(d) = &c.damper {
+                        let v = k.delta.eval(qd[YH], qd[PHI], qd[w]);
+                        let a = k.delta.eval(qdd[YH], qdd[PHI], qdd[w]);
+                        tau = tau.min(d.time_to_kink(v, a));
+                    }
+                }
+                StationModel::Hydropneumatic(st, _) => {
+                    let s = k.delta.eval(q[YH], q[PHI], q[w]);
+                    let v = k.delta.eval(qd[YH], qd[PHI], qd[w]);
+                    let a = k.delta.eval(qdd[YH], qdd[PHI], qdd[w]);
+                    tau = tau.min(st.strut.time_to_kink(s, v, a));
+                }
+            }
+        }
+        tau
+    }
+
     /// Accelerations q̈ and every station's state at `y`.
     pub fn evaluate(
         &self,

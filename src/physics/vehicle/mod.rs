@@ -27,6 +27,21 @@ pub use station::StationKind;
 /// Standard gravity (N1), m/s².
 pub const G_ACC: f64 = 9.81;
 
+/// Time (s) until `x`, changing at `rate`, reaches `edge`, floored at `floor` (> 0); ∞ when
+/// the edge is behind or `x` rests on it. Linear prediction for the step limits at the kinks of
+/// the force laws (docs/integrators.md).
+#[inline]
+pub(crate) fn kink_ahead(x: f64, rate: f64, edge: f64, floor: f64) -> f64 {
+    let d = edge - x;
+    if d * rate > 0.0 {
+        (d / rate).max(floor)
+    } else if d == 0.0 && rate != 0.0 {
+        floor
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// An invalid parameter or design, with a message naming it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError(pub String);

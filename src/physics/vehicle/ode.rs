@@ -95,6 +95,12 @@ impl<const N: usize> OdeSystem<N> for VehicleOde<'_> {
         out
     }
 
+    /// The stations' kinks ahead (arm stops, damper break velocities, strut friction band and
+    /// stops): an error estimate can be fooled by a kink near a step's end.
+    fn step_limit(&self, _t: f64, y: &[f64; N], dy: &[f64; N]) -> f64 {
+        self.vehicle.time_to_kink(y, dy)
+    }
+
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
         self.breaks.iter().copied().find(|&b| b > t)
     }

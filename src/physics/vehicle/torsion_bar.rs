@@ -4,7 +4,7 @@
 //! static position the torque is K_t ρ; beyond, the total slope is K_t_stop. Symmetric about the
 //! static twist, ρ = θ_i − φ_h measured from static equilibrium.
 
-use super::ParamError;
+use super::{kink_ahead, ParamError};
 
 /// Table 4.2 torsion-bar data.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,6 +50,19 @@ impl TorsionBar {
         }
     }
 
+    /// Predicted time (s) until the twist `rho`, changing at `rho_dot`, reaches a stop edge
+    /// ±θ_b (the kink of the torque law). Linear prediction, floored at 1e-4 rad of travel so
+    /// that steps stay finite at an edge; ∞ when no edge is ahead or there are no stops. For
+    /// the integrator's step limit.
+    #[inline]
+    pub fn time_to_stop(&self, rho: f64, rho_dot: f64) -> f64 {
+        if self.k_t_stop == self.k_t || rho_dot == 0.0 {
+            return f64::INFINITY;
+        }
+        let floor = 1e-4 / rho_dot.abs();
+        kink_ahead(rho, rho_dot, self.theta_b, floor).min(kink_ahead(rho, rho_dot, -self.theta_b, floor))
+    }
+
     /// Slope dT/dρ (N m/rad).
     #[inline]
     pub fn rate(&self, rho: f64) -> f64 {
@@ -75,6 +88,20 @@ impl TorsionBar {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn time_to_the_stop_edges() {
+        let b = TorsionBar::thesis();
+        // 0.3 rad moving out at 1 rad/s: the stop at 0.401 rad in 0.101 s.
+        assert!((b.time_to_stop(0.3, 1.0) - 0.101).abs() < 1e-12);
+        // Moving back in from beyond the stop: the same edge ahead.
+        assert!((b.time_to_stop(-0.5, 2.0) - 0.099 / 2.0).abs() < 1e-12);
+        // Right at the edge: the floor (1e-4 rad of travel), not zero.
+        assert_eq!(b.time_to_stop(0.401, 0.5), 2e-4);
+        assert_eq!(b.time_to_stop(0.2, 0.0), f64::INFINITY);
+        let no_stop = TorsionBar { k_t_stop: b.k_t, ..b };
+        assert_eq!(no_stop.time_to_stop(0.3, 1.0), f64::INFINITY);
+    }
 
     #[test]
     fn continuous_at_the_stop_with_the_stop_slope_beyond() {
