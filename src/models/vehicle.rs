@@ -84,11 +84,12 @@ const STATE_VERSION: u64 = 2;
 const N_SMALL: usize = N_MECH;
 
 /// The integration state, sized for the configuration: the explicit method's arithmetic on 14
-/// states when no strut is compressible (the benchmark case), else padded to [`N_MAX`].
-#[derive(Clone, Copy, Debug)]
+/// states when no strut is compressible (the benchmark case), else padded to [`N_MAX`] (boxed:
+/// the enum stays the size of the small state, which a step copies).
+#[derive(Clone, Debug)]
 enum Integ {
     Small(SolverState<N_SMALL>),
-    Full(SolverState<N_MAX>),
+    Full(Box<SolverState<N_MAX>>),
 }
 
 impl Integ {
@@ -112,6 +113,8 @@ pub struct Vehicle {
     /// Immutable physics (kinematics, factored mass matrix, stations), shared between copies.
     phys: Arc<VehiclePhysics>,
     terrain: Terrain,
+    /// The bump's event distances (entry, centre, exit of every wheel), ascending.
+    bump_events: [f64; 3 * N_STATIONS],
     settings: Settings,
     /// Time, state y = (q, q̇, internal states) and step-size memory.
     integ: Integ,
@@ -130,7 +133,13 @@ pub struct Vehicle {
     current: Option<Evaluation>,
 }
 
-type Evaluation = ([f64; N_DOF], [StationState; N_STATIONS], [f64; N_STATIONS]);
+/// Accelerations, station states and terrain elevations at one instant.
+#[derive(Clone, Copy, Debug, Default)]
+struct Evaluation {
+    acc: [f64; N_DOF],
+    stations: [StationState; N_STATIONS],
+    y_r: [f64; N_STATIONS],
+}
 
 fn kinds_of(values: &Values) -> Result<[StationKind; N_STATIONS], ModelError> {
     let mut kinds = [StationKind::TorsionBar; N_STATIONS];
@@ -333,22 +342,17 @@ impl Vehicle {
         self.terrain.elevations(t, self.x, &self.road)
     }
 
-    fn evaluate(&self) -> Result<Evaluation, StationDomainError> {
-        if let Some(e) = self.current {
-            return Ok(e);
-        }
-        self.evaluate_now()
-    }
-
     fn evaluate_now(&self) -> Result<Evaluation, StationDomainError> {
         let t = self.time();
-        let y_r = self.elevations(t);
-        let (acc, st) = self.phys.evaluate(self.state(), &y_r, &self.orifice.at(t))?;
-        Ok((acc, st, y_r))
+        let mut e = Evaluation { y_r: self.elevations(t), ..Default::default() };
+        self.phys.evaluate_into(self.state(), &e.y_r, &self.orifice.at(t), &mut e.acc, &mut e.stations)?;
+        Ok(e)
     }
 
-    fn warn_validity(&mut self, st: &[StationState; N_STATIONS], log: &mut dyn Log) {
+    fn warn_validity(&mut self, log: &mut dyn Log) {
         let t = self.time();
+        let Some(e) = &self.current else { return };
+        let st = &e.stations;
         if !self.warned_theta {
             if let Some((i, s)) = st.iter().enumerate().find(|(_, s)| s.theta.abs() > THETA_WARN) {
                 self.warned_theta = true;
@@ -375,22 +379,6 @@ impl Vehicle {
         }
     }
 
-    /// Integrate from the current time to `t_end` with the given step inputs.
-    fn advance(
-        &mut self,
-        t_end: f64,
-        settings: &Settings,
-        drive: Drive,
-        road: RoadInput,
-        orifice: OrificeInput,
-        breaks: &[f64],
-    ) -> Result<(), ModelError> {
-        let ode = VehicleOde { vehicle: &self.phys, terrain: &self.terrain, drive, road, orifice, breaks };
-        match &mut self.integ {
-            Integ::Small(s) => s.integrate_to(&ode, settings, t_end).map_err(domain_message),
-            Integ::Full(s) => s.integrate_to(&ode, settings, t_end).map_err(domain_message),
-        }
-    }
 }
 
 impl Model for Vehicle {
@@ -435,11 +423,16 @@ impl Model for Vehicle {
         } else {
             let mut y = [0.0; N_MAX];
             y[..y0.len()].copy_from_slice(&y0);
-            Integ::Full(SolverState::new(t0, y))
+            Integ::Full(Box::new(SolverState::new(t0, y)))
+        };
+        let bump_events = match &terrain {
+            Terrain::Bump(b) => b.event_distances(),
+            _ => [0.0; 3 * N_STATIONS],
         };
         Ok(Vehicle {
             phys: Arc::new(phys),
             terrain,
+            bump_events,
             settings,
             integ,
             x: 0.0,
@@ -521,37 +514,58 @@ impl Model for Vehicle {
         let drive = Drive { t_c: t, x_c: self.x, v_c, a_c };
         // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18).
         let breaks = match &self.terrain {
-            Terrain::Bump(b) => drive.crossing_times(if continues { horizon } else { h }, &b.event_distances()),
+            Terrain::Bump(_) => drive.crossing_times(if continues { horizon } else { h }, &self.bump_events),
             _ => Crossings::default(),
         };
-        let before = (self.integ, self.x, self.v_x, self.a_x, self.road, self.orifice);
-        self.advance(t + h, &settings, drive, road, orifice, &breaks)?;
-        self.x = drive.distance(t + h);
-        self.v_x = drive.speed(t + h);
+        let t_end = t + h;
+        let x_end = drive.distance(t_end);
+        let ode = VehicleOde { vehicle: &self.phys, terrain: &self.terrain, drive, road, orifice, breaks: &breaks };
+        // Commit only a state whose outputs can be evaluated (they are, once, here, in place).
+        let (phys, terrain, n) = (&*self.phys, &self.terrain, self.phys.n_states());
+        let e = self.current.get_or_insert_with(Evaluation::default);
+        let mut outputs_at = |y: &[f64]| -> Result<(), StationDomainError> {
+            e.y_r = terrain.elevations(t_end, x_end, &road);
+            phys.evaluate_into(&y[..n], &e.y_r, &orifice.at(t_end), &mut e.acc, &mut e.stations)
+        };
+        let verdict = match &mut self.integ {
+            Integ::Small(s) => s.integrate_to_checked(&ode, &settings, t_end, |y| outputs_at(y)),
+            Integ::Full(s) => s.integrate_to_checked(&ode, &settings, t_end, |y| outputs_at(y)),
+        };
+        let failed = |m: ModelError, current: &mut Option<Evaluation>| {
+            // The state is unchanged; its outputs are evaluated anew when asked for.
+            *current = None;
+            Err(m)
+        };
+        match verdict {
+            Err(e) => return failed(domain_message(e), &mut self.current),
+            Ok(Err(e)) => return failed(ModelError::discard(format!("at t = {t_end} s the {e}")), &mut self.current),
+            Ok(Ok(())) => {}
+        }
+        self.x = x_end;
+        self.v_x = drive.speed(t_end);
         self.a_x = a_c;
         self.road = road;
         self.orifice = orifice;
-        match self.evaluate_now() {
-            Ok(e) => {
-                self.current = Some(e);
-                self.warn_validity(&e.1, log);
-            }
-            Err(e) => {
-                // Commit only a state whose outputs can be evaluated.
-                (self.integ, self.x, self.v_x, self.a_x, self.road, self.orifice) = before;
-                return Err(ModelError::discard(format!("at t = {} s the {e}", t + h)));
-            }
-        }
+        self.warn_validity(log);
         Ok(())
     }
 
     fn outputs(&self, values: &mut Values) {
         values.reals[real::STRUT_F_STATIC] = self.phys.f_static;
-        let Ok((acc, st, y_r)) = self.evaluate() else {
-            // The committed state is always inside the domain (do_step checks it); keep the
-            // previous outputs otherwise.
-            return;
+        let fresh;
+        let e = match &self.current {
+            Some(e) => e,
+            None => match self.evaluate_now() {
+                Ok(e) => {
+                    fresh = e;
+                    &fresh
+                }
+                // The committed state is always inside the domain (do_step checks it); keep
+                // the previous outputs otherwise.
+                Err(_) => return,
+            },
         };
+        let (acc, st, y_r) = (&e.acc, &e.stations, &e.y_r);
         let r = &mut values.reals;
         let y = self.state();
         let (q, qd) = (&y[..N_DOF], &y[N_DOF..N_MECH]);
@@ -701,9 +715,9 @@ impl Model for Vehicle {
         let warned_cavitation = rd.bool()?;
         rd.finish()?;
         let corrupted = || ModelError::error("serialized vehicle state is corrupted (integration state out of range)");
-        let integ = match self.integ {
+        let integ = match &self.integ {
             Integ::Small(_) => Integ::Small(SolverState::from_f64s(&img).ok_or_else(corrupted)?),
-            Integ::Full(_) => Integ::Full(SolverState::from_f64s(&img).ok_or_else(corrupted)?),
+            Integ::Full(_) => Integ::Full(Box::new(SolverState::from_f64s(&img).ok_or_else(corrupted)?)),
         };
         let scalars = [x, v_x, a_x, road.t_c, orifice.t_c];
         if scalars.iter().chain(&road.y).chain(&road.dy).chain(&orifice.u).chain(&orifice.du).any(|v| !v.is_finite()) {

@@ -24,6 +24,7 @@ mod rk4;
 mod rodas;
 
 use nalgebra::{Const, DimMin};
+use std::convert::Infallible;
 use std::fmt;
 
 /// A first-order ODE y' = f(t, y) of dimension `N`.
@@ -396,6 +397,25 @@ impl<const N: usize> SolverState<N> {
     where
         Const<N>: DimMin<Const<N>, Output = Const<N>>,
     {
+        match self.integrate_to_checked(sys, settings, t_end, |_| Ok::<(), Infallible>(()))? {
+            Ok(()) => Ok(()),
+            Err(never) => match never {},
+        }
+    }
+
+    /// [`SolverState::integrate_to`], committing only when `accept` approves the state
+    /// reported at `t_end` (a model checking that its outputs can be evaluated there, say);
+    /// `accept`'s value is passed on. On `Err` or `Ok(Err(_))` the state is unchanged.
+    pub fn integrate_to_checked<S: OdeSystem<N>, T, R>(
+        &mut self,
+        sys: &S,
+        settings: &Settings,
+        t_end: f64,
+        accept: impl FnOnce(&[f64; N]) -> Result<T, R>,
+    ) -> Result<Result<T, R>, SolveError<S::Error>>
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
         if !(t_end.is_finite() && t_end >= self.t) {
             return Err(SolveError::InvalidRequest(format!(
                 "cannot integrate from t = {} s to t = {} s",
@@ -413,7 +433,7 @@ impl<const N: usize> SolverState<N> {
             )));
         }
         if t_end == self.t {
-            return Ok(());
+            return Ok(accept(&self.y));
         }
         // Continue from the front only for the same system, and only from a front that is
         // consistent with the reported point (a caller may have moved `t` to its own clock).
@@ -421,15 +441,18 @@ impl<const N: usize> SolverState<N> {
             && settings.method != Method::Rk4
             && (self.has_front_ahead() || (self.t_f == self.t && self.y_f == self.y));
         if keep_front && self.t_f >= t_end {
-            // Inside the step taken earlier: nothing to integrate (no failure possible).
-            if self.t_f == t_end {
-                self.y = self.y_f;
-            } else {
-                self.dense.eval(t_end, &mut self.y);
+            // Inside the step taken earlier: nothing to integrate.
+            let mut y = self.y_f;
+            if self.t_f != t_end {
+                self.dense.eval(t_end, &mut y);
             }
-            self.t = t_end;
-            self.stats.interpolated_calls += 1;
-            return Ok(());
+            let verdict = accept(&y);
+            if verdict.is_ok() {
+                self.t = t_end;
+                self.y = y;
+                self.stats.interpolated_calls += 1;
+            }
+            return Ok(verdict);
         }
         let mut work = *self;
         if !keep_front {
@@ -476,8 +499,11 @@ impl<const N: usize> SolverState<N> {
             work.dense.eval(t_end, &mut work.y);
         }
         work.t = t_end;
-        *self = work;
-        Ok(())
+        let verdict = accept(&work.y);
+        if verdict.is_ok() {
+            *self = work;
+        }
+        Ok(verdict)
     }
 }
 

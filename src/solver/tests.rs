@@ -377,6 +377,30 @@ fn the_front_stops_at_breakpoints_and_respects_h_max() {
         assert_eq!(st.stats.rejected, 0, "{method:?}");
     }
 }
+/// A state the caller refuses at t_end is not committed, whether the call stepped or only
+/// interpolated; an accepted one is, and the caller's value is passed on.
+#[test]
+fn a_refused_reported_state_is_not_committed() {
+    let s = Settings {
+        same_system: true,
+        ..settings(Method::DormandPrince, 1e-6)
+    };
+    let mut st = SolverState::new(0.0, [1.0, 0.0]);
+    st.integrate_to(&Forced, &s, 0.1).unwrap();
+    let saved = st;
+    // Stepping (past the front) and interpolating (inside it) calls.
+    for t_end in [saved.t_f + 0.2, 0.5 * (saved.t + saved.t_f)] {
+        let r = st.integrate_to_checked(&Forced, &s, t_end, |y| Err::<(), f64>(y[0]));
+        assert!(matches!(r, Ok(Err(_))), "{r:?}");
+        assert_eq!(st, saved);
+    }
+    let t_end = 0.5 * (saved.t + saved.t_f);
+    let v = st.integrate_to_checked(&Forced, &s, t_end, |y| Ok::<f64, ()>(y[0]));
+    assert_eq!(v, Ok(Ok(st.y[0])));
+    assert_eq!(st.t, t_end);
+    assert!((st.y[0] - forced_exact(t_end)).abs() < 1e-5);
+}
+
 #[test]
 fn invalid_requests_are_rejected() {
     let mut st = SolverState::new(1.0, [1.0, 0.0]);

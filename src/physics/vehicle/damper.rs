@@ -54,10 +54,7 @@ impl Damper {
     /// floored at 1 mm/s of change; ∞ when none is ahead. For the integrator's step limit.
     #[inline]
     pub fn time_to_kink(&self, v: f64, a: f64) -> f64 {
-        if a == 0.0 {
-            return f64::INFINITY;
-        }
-        let floor = 1e-3 / a.abs();
+        let floor = 1e-3;
         let mut tau = f64::INFINITY;
         if self.c_blowoff_compression != self.c_bleed_compression {
             tau = tau.min(kink_ahead(v, a, self.v_break, floor));

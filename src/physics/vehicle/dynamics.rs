@@ -137,6 +137,8 @@ pub struct Vehicle {
     /// Static force of the hydropneumatic stations (N17), N.
     pub f_static: f64,
     n_states: usize,
+    /// Absolute-tolerance scales of the state vector (padded with 1 up to N_MAX).
+    scales: [f64; super::ode::N_MAX],
 }
 
 impl Vehicle {
@@ -180,7 +182,33 @@ impl Vehicle {
         }
         let mass = MassMatrix::new(&kin, &p.inertia, &m_axial)?;
         let stations: [StationModel; N_STATIONS] = stations.try_into().expect("five stations");
-        Ok((Vehicle { kin, mass, track, stations, f_static, n_states: offset }, warnings))
+        let mut v = Vehicle { kin, mass, track, stations, f_static, n_states: offset, scales: [1.0; super::ode::N_MAX] };
+        v.scales = v.typical_magnitudes();
+        Ok((v, warnings))
+    }
+
+    /// Absolute-tolerance scales: 1 cm, 0.01 rad, 0.1 m/s, 0.1 rad/s; strut internal states
+    /// (z_fp, v_fp, p_1, p_2) by 1 cm, 0.1 m/s and the static gas pressure.
+    fn typical_magnitudes(&self) -> [f64; super::ode::N_MAX] {
+        let mut s = [1.0; super::ode::N_MAX];
+        for (k, v) in s.iter_mut().enumerate().take(N_MECH) {
+            *v = if k < N_DOF { 0.01 } else { 0.1 };
+        }
+        for m in &self.stations {
+            if let StationModel::Hydropneumatic(st, off) = m {
+                if st.compressible() {
+                    let p = st.strut.stat.p_3phi;
+                    s[*off..*off + 4].copy_from_slice(&[0.01, 0.1, p, p]);
+                }
+            }
+        }
+        s
+    }
+
+    /// Absolute-tolerance scale of each state (see [`Vehicle::typical_magnitudes`]), N_MAX long.
+    #[inline]
+    pub fn scales(&self) -> &[f64; super::ode::N_MAX] {
+        &self.scales
     }
 
     /// Total length of the state vector.
@@ -300,35 +328,51 @@ impl Vehicle {
         y_r: &[f64; N_STATIONS],
         u: &[f64; N_STATIONS],
     ) -> Result<([f64; N_DOF], [StationState; N_STATIONS]), StationDomainError> {
+        let mut acc = [0.0; N_DOF];
+        let mut st = [StationState::default(); N_STATIONS];
+        self.evaluate_into(y, y_r, u, &mut acc, &mut st)?;
+        Ok((acc, st))
+    }
+
+    /// [`Vehicle::evaluate`] into the caller's arrays (no copies of the station states); on
+    /// error their content is unspecified.
+    pub fn evaluate_into(
+        &self,
+        y: &[f64],
+        y_r: &[f64; N_STATIONS],
+        u: &[f64; N_STATIONS],
+        acc: &mut [f64; N_DOF],
+        st: &mut [StationState; N_STATIONS],
+    ) -> Result<(), StationDomainError> {
         let mut dy = [0.0; super::ode::N_MAX];
         let f = self.forces(y, y_r, u, &mut dy[..self.n_states])?;
-        let mut acc = [0.0; N_DOF];
-        self.solve(&f, &mut acc);
+        self.solve(&f, acc);
         let (q, qd) = (&y[..N_DOF], &y[N_DOF..N_MECH]);
-        let mut st = [StationState::default(); N_STATIONS];
         for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
             let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
             let s = k.delta.eval(yh, ph, ywi);
             let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
             let rho = k.rho.eval(yh, ph, ywi);
-            let mut out = StationState { theta: k.theta.eval(yh, ph, ywi), rho, s, v, ..Default::default() };
+            let out = &mut st[i];
+            (out.theta, out.rho, out.s, out.v) = (k.theta.eval(yh, ph, ywi), rho, s, v);
             match model {
                 StationModel::Conventional(c) => {
                     out.torque = c.bar.torque(rho);
                     out.force = c.damper.map_or(0.0, |d| d.force(v));
+                    out.strut = None;
                 }
                 StationModel::Hydropneumatic(hp, off) => {
                     let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
                     let o = hp
                         .outputs(s, v, a, u[i], &y[*off..*off + hp.n_states()])
                         .map_err(|error| StationDomainError { station: i, error })?;
+                    out.torque = 0.0;
                     out.force = o.f;
                     out.strut = Some(o);
                 }
             }
-            st[i] = out;
         }
-        Ok((acc, st))
+        Ok(())
     }
 
     /// Mechanical energy about static: ½ q̇ᵀ M q̇ + U_track + Σ bar energy (J). Exact for

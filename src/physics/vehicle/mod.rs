@@ -27,16 +27,15 @@ pub use station::StationKind;
 /// Standard gravity (N1), m/s².
 pub const G_ACC: f64 = 9.81;
 
-/// Time (s) until `x`, changing at `rate`, reaches `edge`, floored at `floor` (> 0); ∞ when
-/// the edge is behind or `x` rests on it. Linear prediction for the step limits at the kinks of
-/// the force laws (docs/integrators.md).
+/// Time (s) until `x`, changing at `rate`, reaches `edge`, but at least the time to travel
+/// `min_travel` (> 0) so that steps stay finite right at an edge; ∞ when the edge is behind or
+/// `x` does not move. Linear prediction for the step limits at the kinks of the force laws
+/// (docs/integrators.md); one division, only when an edge is ahead.
 #[inline]
-pub(crate) fn kink_ahead(x: f64, rate: f64, edge: f64, floor: f64) -> f64 {
+pub(crate) fn kink_ahead(x: f64, rate: f64, edge: f64, min_travel: f64) -> f64 {
     let d = edge - x;
-    if d * rate > 0.0 {
-        (d / rate).max(floor)
-    } else if d == 0.0 && rate != 0.0 {
-        floor
+    if d * rate > 0.0 || (d == 0.0 && rate != 0.0) {
+        d.abs().max(min_travel) / rate.abs()
     } else {
         f64::INFINITY
     }

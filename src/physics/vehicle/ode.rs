@@ -4,8 +4,8 @@
 
 use crate::solver::OdeSystem;
 
-use super::dynamics::{StationDomainError, StationModel, Vehicle, N_MECH};
-use super::geometry::{N_DOF, N_STATIONS};
+use super::dynamics::{StationDomainError, Vehicle, N_MECH};
+use super::geometry::N_STATIONS;
 use super::terrain::{Drive, RoadInput, Terrain};
 
 /// Largest state vector: the mechanical states and four per compressible strut at every
@@ -40,7 +40,8 @@ pub struct VehicleOde<'a> {
     pub drive: Drive,
     pub road: RoadInput,
     pub orifice: OrificeInput,
-    /// Breakpoint times inside the step, ascending.
+    /// Breakpoint times after the step's start (within the step, and within the horizon its
+    /// last step may run into when the system continues), ascending.
     pub breaks: &'a [f64],
 }
 
@@ -49,28 +50,6 @@ impl VehicleOde<'_> {
     #[inline]
     pub fn elevations(&self, t: f64) -> [f64; N_STATIONS] {
         self.terrain.elevations(t, self.drive.distance(t), &self.road)
-    }
-
-    /// Absolute-tolerance scales into `s`: 1 cm, 0.01 rad, 0.1 m/s, 0.1 rad/s; strut internal
-    /// states (z_fp, v_fp, p_1, p_2) by 1 cm, 0.1 m/s and the static gas pressure.
-    pub fn fill_scales(&self, s: &mut [f64]) {
-        for (k, v) in s.iter_mut().enumerate() {
-            *v = if k < N_DOF {
-                0.01
-            } else if k < N_MECH {
-                0.1
-            } else {
-                1.0
-            };
-        }
-        for m in &self.vehicle.stations {
-            if let StationModel::Hydropneumatic(st, off) = m {
-                if st.compressible() && *off + 4 <= s.len() {
-                    let p = st.strut.stat.p_3phi;
-                    s[*off..*off + 4].copy_from_slice(&[0.01, 0.1, p, p]);
-                }
-            }
-        }
     }
 }
 
@@ -91,8 +70,16 @@ impl<const N: usize> OdeSystem<N> for VehicleOde<'_> {
 
     fn scales(&self) -> [f64; N] {
         let mut out = [1.0; N];
-        self.fill_scales(&mut out);
+        out.copy_from_slice(&self.vehicle.scales()[..N]);
         out
+    }
+
+    #[inline]
+    fn error_magnitudes(&self, _t: f64, y: &[f64; N], m: &mut [f64; N]) {
+        let s = self.vehicle.scales();
+        for i in 0..N {
+            m[i] = s[i] + y[i].abs();
+        }
     }
 
     /// The stations' kinks ahead (arm stops, damper break velocities, strut friction band and

@@ -193,7 +193,8 @@ impl Drive {
                 }
             };
             if a.abs() * h <= 1e-12 * b.abs().max(1e-300) || a == 0.0 {
-                if b != 0.0 {
+                // Constant speed: a mark ahead within reach of the step (no division else).
+                if -c * b > 0.0 && c.abs() < (b * h).abs() {
                     push(-c / b);
                 }
             } else {

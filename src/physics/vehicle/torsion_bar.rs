@@ -56,11 +56,10 @@ impl TorsionBar {
     /// the integrator's step limit.
     #[inline]
     pub fn time_to_stop(&self, rho: f64, rho_dot: f64) -> f64 {
-        if self.k_t_stop == self.k_t || rho_dot == 0.0 {
+        if self.k_t_stop == self.k_t {
             return f64::INFINITY;
         }
-        let floor = 1e-4 / rho_dot.abs();
-        kink_ahead(rho, rho_dot, self.theta_b, floor).min(kink_ahead(rho, rho_dot, -self.theta_b, floor))
+        kink_ahead(rho, rho_dot, self.theta_b, 1e-4).min(kink_ahead(rho, rho_dot, -self.theta_b, 1e-4))
     }
 
     /// Slope dT/dρ (N m/rad).
