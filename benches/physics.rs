@@ -69,7 +69,9 @@ fn bench_isolator(c: &mut Criterion) {
     let inc = isolator(Fluid::Incompressible, Spring::Hydropneumatic);
     let com = isolator(Fluid::Compressible, Spring::Hydropneumatic);
     let lin = isolator(Fluid::Incompressible, Spring::Linear);
-    // `same_system`: the excitation is analytic, nothing changes between calls.
+    // `same_system`: the excitation is analytic, nothing changes between calls (as in the
+    // FMU), so the integrators step past the call ends and interpolate. No step-size cap; the
+    // FMU's default solver.h_max = 10 ms is reported separately.
     let dp = Settings {
         method: Method::DormandPrince,
         rtol: 1e-6,
@@ -78,9 +80,9 @@ fn bench_isolator(c: &mut Criterion) {
     };
     let ro = Settings {
         method: Method::Rosenbrock,
-        rtol: 1e-6,
-        ..Settings::default()
+        ..dp
     };
+    let fmu_default = |s: Settings| Settings { h_max: 0.01, ..s };
     let rk = Settings {
         method: Method::Rk4,
         h_rk4: 1e-3,
@@ -102,7 +104,19 @@ fn bench_isolator(c: &mut Criterion) {
     });
     g.finish();
     report("incompressible (Dormand-Prince, rtol 1e-6)", &inc, &dp, 50);
+    report(
+        "incompressible (Dormand-Prince, rtol 1e-6, h_max = 10 ms)",
+        &inc,
+        &fmu_default(dp),
+        50,
+    );
     report("compressible (RODAS4, rtol 1e-6)", &com, &ro, 20);
+    report(
+        "compressible (RODAS4, rtol 1e-6, h_max = 10 ms)",
+        &com,
+        &fmu_default(ro),
+        20,
+    );
     report(
         "linear comparator (Dormand-Prince, rtol 1e-6)",
         &lin,

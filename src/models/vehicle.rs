@@ -512,9 +512,15 @@ impl Model for Vehicle {
         }
         let settings = Settings { same_system: continues, ..self.settings };
         let drive = Drive { t_c: t, x_c: self.x, v_c, a_c };
-        // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18).
+        // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18),
+        // unless the bump is out of reach of this step (behind the vehicle, or far ahead).
+        let reach = if continues { horizon } else { h };
+        let span = reach * (v_c.abs() + 0.5 * a_c.abs() * reach);
+        let (first, last) = (self.bump_events[0], self.bump_events[3 * N_STATIONS - 1]);
         let breaks = match &self.terrain {
-            Terrain::Bump(_) => drive.crossing_times(if continues { horizon } else { h }, &self.bump_events),
+            Terrain::Bump(_) if first <= self.x + span && last >= self.x - span => {
+                drive.crossing_times(reach, &self.bump_events)
+            }
             _ => Crossings::default(),
         };
         let t_end = t + h;
@@ -922,6 +928,45 @@ mod tests {
                     .flat_map(|(a, b)| (0..3).map(move |j| (a[j] - b[j]).abs()))
                     .fold(0.0, f64::max);
                 assert!(worst < 2e-5, "{kinds:?}, h = {h}: {worst:e}");
+            }
+        }
+    }
+
+    /// On flat ground (terrain inputs at 0) every configuration stays exactly at its static
+    /// state: the outputs keep their bits step after step (no drift, no decay into subnormal
+    /// numbers).
+    #[test]
+    fn at_rest_the_outputs_keep_their_bits() {
+        for (kinds, fluid) in [
+            ([2, 1, 1, 1, 2], enums::fluid::INCOMPRESSIBLE),
+            ([3, 1, 1, 1, 3], enums::fluid::INCOMPRESSIBLE),
+            ([3, 3, 3, 3, 3], enums::fluid::COMPRESSIBLE),
+        ] {
+            let mut v = values();
+            for (slot, k) in KIND_SLOTS.iter().zip(kinds) {
+                v.integers[*slot] = k;
+            }
+            v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::INPUT;
+            v.integers[integer::STRUT_FLUID] = fluid;
+            v.reals[real::STRUT_M_FP] = 1.0;
+            let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
+            let ders = vec![0.0; v.reals.len()];
+            let mut out = v.clone();
+            m.outputs(&mut out);
+            let first: Vec<u64> = out.reals.iter().map(|x| x.to_bits()).collect();
+            for k in 0..2000 {
+                let t = k as f64 * 1e-2;
+                let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+                m.do_step(t, 1e-2, &v, &inputs, &mut NoLog).unwrap();
+                m.outputs(&mut out);
+                let bits: Vec<u64> = out.reals.iter().map(|x| x.to_bits()).collect();
+                let moved: Vec<&str> = gen::INFO
+                    .variables
+                    .iter()
+                    .filter(|var| var.ty == crate::model::VarType::Real && bits[var.slot] != first[var.slot] && var.name != "x")
+                    .map(|var| var.name)
+                    .collect();
+                assert!(moved.is_empty(), "{kinds:?} at t = {}: {moved:?} moved", t + 1e-2);
             }
         }
     }

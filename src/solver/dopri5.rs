@@ -2,7 +2,8 @@
 //! (Hairer, Nørsett, Wanner, *Solving ODEs I*, II.4 and IV.2).
 
 use super::{
-    error_norm, h_min, pow_fast, DenseKind, OdeSystem, Segment, Settings, SolveError, SolverState,
+    error_norm, flush_tiny, h_min, pow_fast, DenseKind, OdeSystem, Segment, Settings, SolveError,
+    SolverState,
 };
 
 const C2: f64 = 1.0 / 5.0;
@@ -115,12 +116,14 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     let mut t = st.t_f;
     let mut y = st.y_f;
     let mut k1 = [0.0; N];
+    let mut limit = st.limit_cache;
     match st.f_cache.take() {
         Some(f) => k1 = f,
         None => {
             sys.rhs(t, &y, &mut k1)
                 .map_err(|error| SolveError::Domain { t, error })?;
             st.stats.rhs_evals += 1;
+            limit = sys.step_limit(t, &y, &k1);
         }
     }
     if !k1.iter().all(|x| x.is_finite()) {
@@ -138,7 +141,6 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     sys.error_magnitudes(t, &y, &mut m_old);
     let mut rejected_last = false;
     let mut last_error: Option<S::Error> = None;
-    let mut limit = sys.step_limit(t, &y, &k1);
     while t < stop {
         if *budget == 0 {
             return Err(SolveError::TooManySteps { t });
@@ -185,6 +187,8 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
                 y_new[i] = y[i]
                     + hs * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
             }
+            // Before the last stage, so that k7 = f(y_new) exactly (FSAL).
+            flush_tiny(&mut y_new, &scales);
             sys.rhs(t_new_stage, &y_new, &mut k7)?;
             Ok(())
         })();
@@ -262,6 +266,7 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     st.h = h;
     // k1 = f(t, y) unless the segment ended on a breakpoint (its last stage saw the left limit).
     st.f_cache = if t != seg.end || seg.t_last_stage == seg.end {
+        st.limit_cache = limit;
         Some(k1)
     } else {
         None

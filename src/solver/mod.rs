@@ -185,8 +185,11 @@ impl DenseKind {
     }
 }
 
-/// Continuous extension of the last step [t0, t0 + h]: y(t0 + θh) as a polynomial in θ with
-/// vector coefficients `c` (the methods' own forms, see [`Dense::eval`]).
+/// Continuous extension of the last step [t0, t0 + h]: with θ = (t − t0)/h,
+/// y(t) = c0 + θ (c1 + (1−θ) (c2 + θ (c3 + (1−θ) c4))), c0 = y(t0) and c1 = y(t0 + h) − y(t0)
+/// (Hairer's form for DOPRI5's `CONTD5`; RODAS's `CONTRO` is the same with c4 = 0 once its
+/// (1−θ) y0 + θ y1 is written y0 + θ (y1 − y0), which keeps a constant component exactly
+/// constant).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Dense<const N: usize> {
     pub kind: DenseKind,
@@ -209,20 +212,8 @@ impl<const N: usize> Dense<N> {
         let th = (t - self.t0) / self.h;
         let th1 = 1.0 - th;
         let c = &self.c;
-        match self.kind {
-            // y0 + θ(Δ + (1−θ)(b + θ(Δ − h f1 − b + (1−θ) r5)))
-            DenseKind::DormandPrince => {
-                for i in 0..N {
-                    out[i] = c[0][i] + th * (c[1][i] + th1 * (c[2][i] + th * (c[3][i] + th1 * c[4][i])));
-                }
-            }
-            // (1−θ) y0 + θ (y1 + (1−θ)(r2 + θ r3))
-            DenseKind::Rosenbrock => {
-                for i in 0..N {
-                    out[i] = c[0][i] * th1 + th * (c[1][i] + th1 * (c[2][i] + th * c[3][i]));
-                }
-            }
-            DenseKind::None => {}
+        for i in 0..N {
+            out[i] = c[0][i] + th * (c[1][i] + th1 * (c[2][i] + th * (c[3][i] + th1 * c[4][i])));
         }
     }
 }
@@ -259,11 +250,14 @@ pub struct SolverState<const N: usize> {
     /// bit-identically, and recomputing it with the next call's system need not give the same
     /// bits).
     pub f_cache: Option<[f64; N]>,
+    /// The system's step limit at the front ([`OdeSystem::step_limit`] at (t_f, y_f,
+    /// f_cache)) when `f_cache` is known (serialised with it).
+    pub limit_cache: f64,
 }
 
 /// Number of f64 in [`SolverState::to_f64s`] besides the 8 vectors of length N (y, y_f,
 /// f_cache and the 5 dense coefficients).
-pub const STATE_HEADER_LEN: usize = 10;
+pub const STATE_HEADER_LEN: usize = 11;
 
 /// Length of [`SolverState::to_f64s`] for dimension `n`.
 pub const fn state_image_len(n: usize) -> usize {
@@ -284,12 +278,14 @@ impl<const N: usize> SolverState<N> {
             dense: Dense::NONE,
             stats: Stats::default(),
             f_cache: None,
+            limit_cache: f64::INFINITY,
         }
     }
 
     /// Plain-f64 image: `[t, h, err_old, h_acc, err_acc, t_f, dense kind, dense t0, dense h,
-    /// f_cache known (0/1), y, y_f, f_cache, dense c0 … c4]` (each vector N long; an unknown
-    /// f_cache and an absent extension are written as zeros).
+    /// f_cache known (0/1), limit_cache, y, y_f, f_cache, dense c0 … c4]` (each vector N
+    /// long; an unknown f_cache and an absent extension are written as zeros; an infinite
+    /// step limit as −1).
     pub fn to_f64s(&self) -> Vec<f64> {
         let mut v = Vec::with_capacity(state_image_len(N));
         v.extend_from_slice(&[
@@ -303,6 +299,11 @@ impl<const N: usize> SolverState<N> {
             self.dense.t0,
             self.dense.h,
             self.f_cache.is_some() as u8 as f64,
+            if self.limit_cache.is_finite() {
+                self.limit_cache
+            } else {
+                -1.0
+            },
         ]);
         v.extend_from_slice(&self.y);
         v.extend_from_slice(&self.y_f);
@@ -333,6 +334,11 @@ impl<const N: usize> SolverState<N> {
         let f_known = match v[9] {
             x if x == 0.0 => false,
             x if x == 1.0 => true,
+            _ => return None,
+        };
+        let limit_cache = match v[10] {
+            x if x == -1.0 => f64::INFINITY,
+            x if x >= 0.0 => x,
             _ => return None,
         };
         let mut dense = Dense {
@@ -366,6 +372,7 @@ impl<const N: usize> SolverState<N> {
             dense,
             stats: Stats::default(),
             f_cache: f_known.then(|| vec_at(2)),
+            limit_cache,
         })
     }
 
@@ -585,6 +592,23 @@ pub(crate) fn pow_fast(x: f64, p: f64) -> f64 {
     const C: [f64; 8] = [1.0, 1.0, 1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0];
     let er = C[0] + r * (C[1] + r * (C[2] + r * (C[3] + r * (C[4] + r * (C[5] + r * (C[6] + r * C[7]))))));
     er * f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// A state component below `FLUSH · scale` is set to exactly 0 when a step is accepted: a
+/// motion decaying towards rest would otherwise pass through subnormal numbers, whose
+/// arithmetic is up to ~100× slower on common CPUs, and never reach rest. The change is 94
+/// orders of magnitude below the absolute tolerance (rtol · scale); a state at exact rest
+/// (f = 0 there) then stays there exactly.
+pub(crate) const FLUSH: f64 = 1e-100;
+
+/// Flush the components of `y` below `FLUSH · scale` to 0 (see [`FLUSH`]).
+#[inline]
+pub(crate) fn flush_tiny<const N: usize>(y: &mut [f64; N], scales: &[f64; N]) {
+    for i in 0..N {
+        if y[i].abs() < FLUSH * scales[i] {
+            y[i] = 0.0;
+        }
+    }
 }
 
 /// Smallest step allowed at time `t`.

@@ -1,7 +1,7 @@
 //! Classical fixed-step fourth-order Runge–Kutta, the thesis's method (Ch. 3.2): each segment
 //! [t, t_end] is divided into ceil((t_end − t)/h_rk4) equal steps so that it lands exactly.
 
-use super::{OdeSystem, Segment, Settings, SolveError, SolverState};
+use super::{flush_tiny, OdeSystem, Segment, Settings, SolveError, SolverState};
 
 pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     st: &mut SolverState<N>,
@@ -14,6 +14,7 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
     // Guard against 0.01/0.001 = 10.000000000000002 asking for an 11th step.
     let n = ((span / settings.h_rk4) * (1.0 - 1e-12)).ceil().max(1.0) as u64;
     let h = span / n as f64;
+    let scales = sys.scales();
     let mut y = st.y_f;
     let (mut k1, mut k2, mut k3, mut k4, mut yt) =
         ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
@@ -39,6 +40,7 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
         for j in 0..N {
             y[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
         }
+        flush_tiny(&mut y, &scales);
         if !y.iter().all(|x| x.is_finite()) {
             return Err(SolveError::NonFinite { t: t + h });
         }

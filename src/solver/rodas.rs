@@ -8,7 +8,8 @@
 //! differences at the start of the step (reused when the step is rejected).
 
 use super::{
-    error_norm, h_min, pow_fast, DenseKind, OdeSystem, Segment, Settings, SolveError, SolverState,
+    error_norm, flush_tiny, h_min, pow_fast, DenseKind, OdeSystem, Segment, Settings, SolveError,
+    SolverState,
 };
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 
@@ -243,7 +244,8 @@ where
         st.stats.rhs_evals += 5;
         let (y_new, err, ks) = match stages {
             Ok(Some((y_new, k6, ks))) => {
-                let y_new = arr(&y_new);
+                let mut y_new = arr(&y_new);
+                flush_tiny(&mut y_new, &scales);
                 sys.error_magnitudes(t + hs, &y_new, &mut m_new);
                 (y_new, error_norm(&arr(&k6), &m_old, &m_new, rtol), Some(ks))
             }
@@ -291,11 +293,12 @@ where
                 d.h = hs;
                 for i in 0..N {
                     d.c[0][i] = y[i];
-                    d.c[1][i] = y_new[i];
+                    d.c[1][i] = y_new[i] - y[i];
                     d.c[2][i] =
                         H21 * k[0][i] + H22 * k[1][i] + H23 * k[2][i] + H24 * k[3][i] + H25 * k[4][i];
                     d.c[3][i] =
                         H31 * k[0][i] + H32 * k[1][i] + H33 * k[2][i] + H34 * k[3][i] + H35 * k[4][i];
+                    d.c[4][i] = 0.0;
                 }
             }
             t = t_new;

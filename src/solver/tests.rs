@@ -54,6 +54,19 @@ impl OdeSystem<1> for Ramp {
     }
 }
 
+/// y' = −y: decays towards rest at 0 forever.
+struct Decay;
+impl OdeSystem<1> for Decay {
+    type Error = ();
+    fn rhs(&self, _t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), ()> {
+        dy[0] = -y[0];
+        Ok(())
+    }
+    fn scales(&self) -> [f64; 1] {
+        [1.0]
+    }
+}
+
 fn settings(method: Method, rtol: f64) -> Settings {
     Settings {
         method,
@@ -286,8 +299,11 @@ fn state_round_trips_through_plain_f64s() {
         bad[5] = bad[0] + 0.1;
         bad[6] = 0.0;
         assert!(SolverState::<2>::from_f64s(&bad).is_none());
-        let mut bad = img;
+        let mut bad = img.clone();
         bad[6] = 3.0;
+        assert!(SolverState::<2>::from_f64s(&bad).is_none());
+        let mut bad = img;
+        bad[10] = -2.0;
         assert!(SolverState::<2>::from_f64s(&bad).is_none());
     }
 }
@@ -399,6 +415,36 @@ fn a_refused_reported_state_is_not_committed() {
     assert_eq!(v, Ok(Ok(st.y[0])));
     assert_eq!(st.t, t_end);
     assert!((st.y[0] - forced_exact(t_end)).abs() < 1e-5);
+}
+
+/// A decaying motion reaches exact rest instead of passing through subnormal numbers (whose
+/// arithmetic is slow): e^(−t) would be subnormal for t in 708 … 745 s.
+#[test]
+fn a_decaying_state_comes_exactly_to_rest() {
+    for (method, same_system) in [
+        (Method::DormandPrince, true),
+        (Method::DormandPrince, false),
+        (Method::Rosenbrock, true),
+        (Method::Rk4, false),
+    ] {
+        let s = Settings {
+            same_system,
+            h_max: 0.5,
+            h_rk4: 0.05,
+            ..settings(method, 1e-6)
+        };
+        let mut st = SolverState::new(0.0, [1.0]);
+        for k in 1..=800 {
+            st.integrate_to(&Decay, &s, k as f64).unwrap();
+            let y = st.y[0];
+            assert!(y == 0.0 || y.is_normal(), "{method:?} at {k} s: {y:e}");
+            assert!((y - (-(k as f64)).exp()).abs() < 1e-5, "{method:?} at {k} s: {y:e}");
+        }
+        assert_eq!(st.y[0], 0.0, "{method:?}");
+        if same_system {
+            assert!(st.f_cache.map_or(true, |f| f == [0.0]), "{method:?}");
+        }
+    }
 }
 
 #[test]

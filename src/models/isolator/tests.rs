@@ -273,3 +273,36 @@ fn rk4_beyond_the_compressible_stability_limit_warns() {
     assert!(log.0.is_empty(), "{:?}", log.0);
     assert!((fine - reference).abs() < 1e-6, "{fine} vs {reference}");
 }
+
+/// With the base at rest (inputs held at 0) every variant stays exactly at rest: the outputs
+/// keep their bits step after step (no drift, no decay into subnormal numbers).
+#[test]
+fn at_rest_the_outputs_keep_their_bits() {
+    use gen::enums;
+    for (fluid, spring) in [
+        (enums::fluid::INCOMPRESSIBLE, enums::spring::HYDROPNEUMATIC),
+        (enums::fluid::COMPRESSIBLE, enums::spring::HYDROPNEUMATIC),
+        (enums::fluid::INCOMPRESSIBLE, enums::spring::LINEAR),
+    ] {
+        let mut v = values();
+        v.integers[gen::integer::EXCITATION_KIND] = enums::excitation_kind::INPUT;
+        v.integers[gen::integer::STRUT_FLUID] = fluid;
+        v.integers[gen::integer::SPRING] = spring;
+        let mut first = None;
+        run(&mut v, 20.0, 1e-3, |_, v| {
+            let bits: Vec<u64> = v.reals.iter().map(|x| x.to_bits()).collect();
+            match &first {
+                None => first = Some(bits),
+                Some(f) => {
+                    let moved: Vec<String> = gen::INFO
+                        .variables
+                        .iter()
+                        .filter(|var| var.ty == crate::model::VarType::Real && f[var.slot] != bits[var.slot])
+                        .map(|var| format!("{} {:e} -> {:e}", var.name, f64::from_bits(f[var.slot]), v.reals[var.slot]))
+                        .collect();
+                    assert!(moved.is_empty(), "{fluid} {spring}: {moved:?}");
+                }
+            }
+        });
+    }
+}

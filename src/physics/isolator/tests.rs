@@ -89,7 +89,7 @@ fn at_rest_nothing_moves() {
                 };
                 let tr = trajectory(&i, &Excitation::None, &s, 10.0, 0.01);
                 let worst = tr.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
-                assert!(worst < 1e-12, "{fluid:?} {spring:?} {method:?}: {worst:e}");
+                assert!(worst == 0.0, "{fluid:?} {spring:?} {method:?}: {worst:e}");
             }
         }
     }

@@ -229,7 +229,9 @@ impl Vehicle {
         y
     }
 
-    /// Generalized forces Q and, for compressible struts, their internal rates into `dy`.
+    /// Generalized forces Q and, for compressible struts, their internal rates into `dy`;
+    /// with `states`, also the stations' kinematic and force states (all but the strut
+    /// outputs, which need the accelerations).
     #[inline]
     fn forces(
         &self,
@@ -237,6 +239,7 @@ impl Vehicle {
         y_r: &[f64; N_STATIONS],
         u: &[f64; N_STATIONS],
         dy: &mut [f64],
+        mut states: Option<&mut [StationState; N_STATIONS]>,
     ) -> Result<[f64; N_DOF], StationDomainError> {
         let mut q = [0.0; N_DOF];
         let mut qd = [0.0; N_DOF];
@@ -249,19 +252,38 @@ impl Vehicle {
             let (torque, axial) = match model {
                 StationModel::Conventional(c) => {
                     let rho = k.rho.eval(yh, ph, ywi);
+                    let torque = c.bar.torque(rho);
                     let fa = match &c.damper {
                         Some(d) => d.force(k.delta.eval(qd[YH], qd[PHI], qd[yw(i)])),
                         None => 0.0,
                     };
-                    (c.bar.torque(rho), fa)
+                    if let Some(st) = states.as_deref_mut() {
+                        let out = &mut st[i];
+                        out.theta = k.theta.eval(yh, ph, ywi);
+                        out.rho = rho;
+                        out.s = k.delta.eval(yh, ph, ywi);
+                        out.v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
+                        out.torque = torque;
+                        out.force = fa;
+                        out.strut = None;
+                    }
+                    (torque, fa)
                 }
-                StationModel::Hydropneumatic(st, off) => {
+                StationModel::Hydropneumatic(hp, off) => {
                     let s = k.delta.eval(yh, ph, ywi);
                     let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
-                    let n = st.n_states();
-                    let fa = st
+                    let n = hp.n_states();
+                    let fa = hp
                         .force_dyn(s, v, u[i], &y[*off..*off + n], &mut dy[*off..*off + n])
                         .map_err(|error| StationDomainError { station: i, error })?;
+                    if let Some(st) = states.as_deref_mut() {
+                        let out = &mut st[i];
+                        out.theta = k.theta.eval(yh, ph, ywi);
+                        out.rho = k.rho.eval(yh, ph, ywi);
+                        out.s = s;
+                        out.v = v;
+                        out.torque = 0.0;
+                    }
                     (0.0, fa)
                 }
             };
@@ -283,7 +305,7 @@ impl Vehicle {
     /// Right-hand side dy/dt at terrain elevations `y_r` and orifice factors `u`.
     #[inline]
     pub fn rhs(&self, y: &[f64], y_r: &[f64; N_STATIONS], u: &[f64; N_STATIONS], dy: &mut [f64]) -> Result<(), StationDomainError> {
-        let f = self.forces(y, y_r, u, dy)?;
+        let f = self.forces(y, y_r, u, dy, None)?;
         dy[..N_DOF].copy_from_slice(&y[N_DOF..N_MECH]);
         self.solve(&f, &mut dy[N_DOF..N_MECH]);
         Ok(())
@@ -345,31 +367,17 @@ impl Vehicle {
         st: &mut [StationState; N_STATIONS],
     ) -> Result<(), StationDomainError> {
         let mut dy = [0.0; super::ode::N_MAX];
-        let f = self.forces(y, y_r, u, &mut dy[..self.n_states])?;
+        let f = self.forces(y, y_r, u, &mut dy[..self.n_states], Some(st))?;
         self.solve(&f, acc);
-        let (q, qd) = (&y[..N_DOF], &y[N_DOF..N_MECH]);
         for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
-            let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
-            let s = k.delta.eval(yh, ph, ywi);
-            let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
-            let rho = k.rho.eval(yh, ph, ywi);
-            let out = &mut st[i];
-            (out.theta, out.rho, out.s, out.v) = (k.theta.eval(yh, ph, ywi), rho, s, v);
-            match model {
-                StationModel::Conventional(c) => {
-                    out.torque = c.bar.torque(rho);
-                    out.force = c.damper.map_or(0.0, |d| d.force(v));
-                    out.strut = None;
-                }
-                StationModel::Hydropneumatic(hp, off) => {
-                    let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
-                    let o = hp
-                        .outputs(s, v, a, u[i], &y[*off..*off + hp.n_states()])
-                        .map_err(|error| StationDomainError { station: i, error })?;
-                    out.torque = 0.0;
-                    out.force = o.f;
-                    out.strut = Some(o);
-                }
+            if let StationModel::Hydropneumatic(hp, off) = model {
+                let out = &mut st[i];
+                let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
+                let o = hp
+                    .outputs(out.s, out.v, a, u[i], &y[*off..*off + hp.n_states()])
+                    .map_err(|error| StationDomainError { station: i, error })?;
+                out.force = o.f;
+                out.strut = Some(o);
             }
         }
         Ok(())
