@@ -1,6 +1,6 @@
 //! doStep overhead through the C ABI: the built cdylib loaded with libloading, as a host
-//! loads it, each registered model at rest (inputs at their start values, no excitation),
-//! communication step h = 1 ms.
+//! loads it, each registered model at rest (inputs at their start values, no excitation, the
+//! vehicle on flat ground), communication step h = 1 ms.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -9,11 +9,14 @@ use common::*;
 use criterion::{criterion_group, criterion_main, Criterion};
 use hydropneumatic::model::VarType;
 
-/// Put the model at rest: an isolator's built-in excitation is switched to the (zero) inputs.
+/// Put the model at rest: an isolator's built-in excitation and the vehicle's built-in bump are
+/// switched to the (zero) inputs (`input` = 1 in both enumerations).
 fn at_rest(f: &Fmu) {
-    if let Some(kind) = f.info.variables.iter().find(|v| v.name == "excitation.kind" && v.ty == VarType::Enumeration) {
-        let input = 1;
-        assert_eq!(unsafe { (api().SetInteger)(f.c, &kind.vr, 1, &input) }, OK);
+    for name in ["excitation.kind", "terrain.kind"] {
+        if let Some(kind) = f.info.variables.iter().find(|v| v.name == name && v.ty == VarType::Enumeration) {
+            let input = 1;
+            assert_eq!(unsafe { (api().SetInteger)(f.c, &kind.vr, 1, &input) }, OK);
+        }
     }
 }
 

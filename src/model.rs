@@ -177,6 +177,11 @@ pub enum LogCategory {
 /// Where a model writes log messages. Implemented by the FMI layer over the host's callback.
 pub trait Log {
     fn log(&mut self, category: LogCategory, message: &str);
+    /// Whether a message of `category` would go anywhere: a model may skip formatting one
+    /// that would not (messages in a step's hot path).
+    fn enabled(&self, _category: LogCategory) -> bool {
+        true
+    }
     fn warning(&mut self, message: &str) {
         self.log(LogCategory::Warning, message)
     }
@@ -186,6 +191,9 @@ pub trait Log {
 pub struct NoLog;
 impl Log for NoLog {
     fn log(&mut self, _: LogCategory, _: &str) {}
+    fn enabled(&self, _: LogCategory) -> bool {
+        false
+    }
 }
 
 /// How bad a model failure is; maps to `fmi2Error` / `fmi2Discard`.

@@ -198,13 +198,19 @@ impl Logger {
     }
 }
 
+fn kind_of(category: LogCategory) -> Kind {
+    match category {
+        LogCategory::Warning => Kind::Warning,
+        LogCategory::Events => Kind::Events,
+        LogCategory::All => Kind::All,
+    }
+}
+
 impl Log for Logger {
     fn log(&mut self, category: LogCategory, message: &str) {
-        let kind = match category {
-            LogCategory::Warning => Kind::Warning,
-            LogCategory::Events => Kind::Events,
-            LogCategory::All => Kind::All,
-        };
-        self.emit(kind, message);
+        self.emit(kind_of(category), message);
+    }
+    fn enabled(&self, category: LogCategory) -> bool {
+        self.callback.is_some() && self.route(kind_of(category)).is_some_and(|(_, on)| on)
     }
 }

@@ -197,7 +197,7 @@ impl Watch {
                  validity while strut.cavitation is true (MODEL-NOTES N21). Warned once per run.",
                 o.p_1, o.p_2
             ));
-        } else if o.cavitation != self.cavitating {
+        } else if o.cavitation != self.cavitating && log.enabled(LogCategory::Events) {
             let what = if o.cavitation {
                 "starts again"
             } else {
@@ -210,7 +210,7 @@ impl Watch {
         }
         self.cavitating = o.cavitation;
         let stop = (o.f_bumpstop > 0.0) as i8 - (o.f_bumpstop < 0.0) as i8;
-        if stop != self.on_stop {
+        if stop != self.on_stop && log.enabled(LogCategory::Events) {
             let what = match stop {
                 1 => "the compression bump stop engaged",
                 -1 => "the rebound bump stop engaged",
@@ -220,8 +220,8 @@ impl Watch {
                 LogCategory::Events,
                 &format!("at t = {t} s {what} (F_bumpstop = {:.6e} N)", o.f_bumpstop),
             );
-            self.on_stop = stop;
         }
+        self.on_stop = stop;
     }
 
     pub fn write(&self, out: &mut Vec<u8>) {

@@ -101,3 +101,25 @@ fn a_null_logger_is_never_called() {
     assert_eq!(f.step(0.0, 1.0), Status::Ok);
     assert!(f.records().is_empty());
 }
+
+/// `Log::enabled` answers as the filters route: a model can skip formatting a message that
+/// would not go out.
+#[test]
+fn enabled_follows_the_filters() {
+    use crate::fmi2::logger::Logger;
+    use crate::model::{Log, LogCategory};
+    let cats: &'static [&'static str] = &["logEvents", "logStatusWarning", "logStatusError", "logAll"];
+    let host = Host::default();
+    let env = &host as *const Host as *mut std::ffi::c_void;
+    let mut off = Logger::new(Some(capture_logger()), env, "i", cats, false);
+    assert!(!off.enabled(LogCategory::Events) && !off.enabled(LogCategory::Warning));
+    off.set_debug_logging(true, &["logEvents"]).unwrap();
+    assert!(off.enabled(LogCategory::Events) && !off.enabled(LogCategory::Warning));
+    off.set_debug_logging(true, &["logAll"]).unwrap();
+    assert!(off.enabled(LogCategory::Events) && off.enabled(LogCategory::All));
+    let on = Logger::new(Some(capture_logger()), env, "i", cats, true);
+    assert!(on.enabled(LogCategory::Warning));
+    // No logger function, or no such category declared: nothing goes out.
+    assert!(!Logger::new(None, env, "i", cats, true).enabled(LogCategory::Events));
+    assert!(!Logger::new(Some(capture_logger()), env, "i", &["logStatusError"], true).enabled(LogCategory::Events));
+}
