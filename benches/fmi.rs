@@ -38,5 +38,23 @@ fn do_step_at_rest(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, do_step_at_rest);
+/// The vehicle over its default bump and then on for as long as criterion runs (simulated
+/// hours): the motion decays towards rest, through ever smaller numbers (the integrator takes
+/// states below 1e-100 of their scale to exact rest rather than through subnormal numbers).
+fn do_step_decaying(c: &mut Criterion) {
+    let h = 1e-3;
+    let e = hydropneumatic::models::MODELS.iter().find(|e| e.info.identifier == "TrackedVehicle").expect("registered");
+    let f = Fmu::quiet(e);
+    f.init();
+    let mut t = 0.0;
+    c.bench_function("TrackedVehicle/doStep over the bump and decaying, h = 1 ms", |b| {
+        b.iter(|| {
+            let st = unsafe { (api().DoStep)(f.c, t, h, 0) };
+            assert_eq!(st, OK);
+            t += h;
+        })
+    });
+}
+
+criterion_group!(benches, do_step_at_rest, do_step_decaying);
 criterion_main!(benches);
