@@ -349,7 +349,10 @@ impl Model for Isolator {
 
     fn outputs(&self, values: &mut Values) {
         use gen::real as r;
-        let Some(o) = self.cached_outputs(values).or_else(|| self.eval(values, 0.0).ok()) else {
+        let Some(o) = self
+            .cached_outputs(values)
+            .or_else(|| self.eval(values, 0.0).ok())
+        else {
             return;
         };
         write_strut_outputs!(gen, values, &o.strut, o.s, o.v);

@@ -150,7 +150,7 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
         if h < h_min(t) {
             return Err(match last_error {
                 Some(error) => SolveError::Domain { t, error },
-                None => SolveError::StepSizeUnderflow { t, h },
+                None => super::underflow(sys, t, &y, h),
             });
         }
         let rem = seg.end - t;
@@ -305,6 +305,7 @@ fn dense_output<const N: usize>(
         d.c[1][i] = ydiff;
         d.c[2][i] = bspl;
         d.c[3][i] = ydiff - h * k7[i] - bspl;
-        d.c[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        d.c[4][i] =
+            h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
     }
 }

@@ -271,7 +271,10 @@ fn state_round_trips_through_plain_f64s() {
         let mut a = SolverState::new(0.0, [1.0, 0.0]);
         a.integrate_to(&Forced, &s, 1.234).unwrap();
         if same_system {
-            assert!(a.t_f > a.t, "{method:?}: the last step ran past the call's end");
+            assert!(
+                a.t_f > a.t,
+                "{method:?}: the last step ran past the call's end"
+            );
         }
         let img = a.to_f64s();
         assert_eq!(img.len(), state_image_len(2));
@@ -282,7 +285,10 @@ fn state_round_trips_through_plain_f64s() {
             a.integrate_to(&Forced, &s, t).unwrap();
             b.integrate_to(&Forced, &s, t).unwrap();
         }
-        assert_eq!(a.y, b.y, "{method:?}: restored state must continue bit-identically");
+        assert_eq!(
+            a.y, b.y,
+            "{method:?}: restored state must continue bit-identically"
+        );
         assert_eq!((a.h, a.t_f, a.y_f), (b.h, b.t_f, b.y_f));
         assert!(SolverState::<2>::from_f64s(&img[..img.len() - 1]).is_none());
         let mut bad = img.clone();
@@ -331,8 +337,15 @@ fn continuous_extension_meets_tolerance_between_steps() {
             assert!(st.t_f >= t);
             worst = worst.max((st.y[0] - forced_exact(t)).abs());
         }
-        assert!(worst < 5.0 * tol, "{method:?} rtol {tol}: worst error {worst:e}");
-        assert!(st.stats.steps < max_steps, "{method:?}: {} steps", st.stats.steps);
+        assert!(
+            worst < 5.0 * tol,
+            "{method:?} rtol {tol}: worst error {worst:e}"
+        );
+        assert!(
+            st.stats.steps < max_steps,
+            "{method:?}: {} steps",
+            st.stats.steps
+        );
         assert!(
             st.stats.interpolated_calls > 10_000 - st.stats.steps,
             "{method:?}: {} calls interpolated",
@@ -384,11 +397,19 @@ fn the_front_stops_at_breakpoints_and_respects_h_max() {
             let t = k as f64 * 0.01;
             st.integrate_to(&sys, &s, t).unwrap();
             if t < 0.3 {
-                assert!(st.t_f <= 0.3, "{method:?}: front {} past the breakpoint", st.t_f);
+                assert!(
+                    st.t_f <= 0.3,
+                    "{method:?}: front {} past the breakpoint",
+                    st.t_f
+                );
             }
             assert!(st.t_f - t < 0.05 && st.dense.h <= 0.05, "{method:?}");
             let exact = (t - 0.3).max(0.0);
-            assert!((st.y[0] - exact).abs() < 1e-12, "{method:?}: {} at {t}", st.y[0]);
+            assert!(
+                (st.y[0] - exact).abs() < 1e-12,
+                "{method:?}: {} at {t}",
+                st.y[0]
+            );
         }
         assert_eq!(st.stats.rejected, 0, "{method:?}");
     }
@@ -438,7 +459,10 @@ fn a_decaying_state_comes_exactly_to_rest() {
             st.integrate_to(&Decay, &s, k as f64).unwrap();
             let y = st.y[0];
             assert!(y == 0.0 || y.is_normal(), "{method:?} at {k} s: {y:e}");
-            assert!((y - (-(k as f64)).exp()).abs() < 1e-5, "{method:?} at {k} s: {y:e}");
+            assert!(
+                (y - (-(k as f64)).exp()).abs() < 1e-5,
+                "{method:?} at {k} s: {y:e}"
+            );
         }
         assert_eq!(st.y[0], 0.0, "{method:?}");
         if same_system {

@@ -297,8 +297,17 @@ fn at_rest_the_outputs_keep_their_bits() {
                     let moved: Vec<String> = gen::INFO
                         .variables
                         .iter()
-                        .filter(|var| var.ty == crate::model::VarType::Real && f[var.slot] != bits[var.slot])
-                        .map(|var| format!("{} {:e} -> {:e}", var.name, f64::from_bits(f[var.slot]), v.reals[var.slot]))
+                        .filter(|var| {
+                            var.ty == crate::model::VarType::Real && f[var.slot] != bits[var.slot]
+                        })
+                        .map(|var| {
+                            format!(
+                                "{} {:e} -> {:e}",
+                                var.name,
+                                f64::from_bits(f[var.slot]),
+                                v.reals[var.slot]
+                            )
+                        })
                         .collect();
                     assert!(moved.is_empty(), "{fluid} {spring}: {moved:?}");
                 }

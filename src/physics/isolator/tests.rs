@@ -169,7 +169,10 @@ fn trajectory_matches_a_tight_reference() {
                     ..adaptive(&i, 1e-6)
                 };
                 let d = max_diff(&trajectory(&i, &HARMONIC, &s, 4.0, dt), &reference);
-                assert!(d < 5e-7, "{fluid:?} dt {dt} same_system {same_system}: {d:e}");
+                assert!(
+                    d < 5e-7,
+                    "{fluid:?} dt {dt} same_system {same_system}: {d:e}"
+                );
             }
         }
     }
