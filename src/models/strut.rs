@@ -197,7 +197,7 @@ impl Watch {
                  validity while strut.cavitation is true (MODEL-NOTES N21). Warned once per run.",
                 o.p_1, o.p_2
             ));
-        } else if o.cavitation != self.cavitating {
+        } else if o.cavitation != self.cavitating && log.enabled(LogCategory::Events) {
             let what = if o.cavitation {
                 "starts again"
             } else {
@@ -210,7 +210,7 @@ impl Watch {
         }
         self.cavitating = o.cavitation;
         let stop = (o.f_bumpstop > 0.0) as i8 - (o.f_bumpstop < 0.0) as i8;
-        if stop != self.on_stop {
+        if stop != self.on_stop && log.enabled(LogCategory::Events) {
             let what = match stop {
                 1 => "the compression bump stop engaged",
                 -1 => "the rebound bump stop engaged",
@@ -220,8 +220,8 @@ impl Watch {
                 LogCategory::Events,
                 &format!("at t = {t} s {what} (F_bumpstop = {:.6e} N)", o.f_bumpstop),
             );
-            self.on_stop = stop;
         }
+        self.on_stop = stop;
     }
 
     pub fn write(&self, out: &mut Vec<u8>) {
@@ -257,12 +257,10 @@ pub(crate) fn put_solver<const N: usize>(out: &mut Vec<u8>, st: &SolverState<N>)
 pub(crate) fn get_solver<const N: usize>(
     r: &mut state_bytes::Reader<'_>,
 ) -> Result<SolverState<N>, ModelError> {
-    let mut v = [0.0; 32];
-    let n = crate::solver::STATE_HEADER_LEN + N;
-    for x in v.iter_mut().take(n) {
-        *x = r.f64()?;
-    }
-    SolverState::from_f64s(&v[..n])
+    let v = (0..crate::solver::state_image_len(N))
+        .map(|_| r.f64())
+        .collect::<Result<Vec<f64>, _>>()?;
+    SolverState::from_f64s(&v)
         .ok_or_else(|| ModelError::error("serialized FMU state is corrupted (integrator state)"))
 }
 
@@ -478,9 +476,15 @@ impl Model for Strut {
                 strut: &self.strut,
                 motion: &motion,
             };
+            // Inputs that continue the last step's extrapolation exactly (held at rest, or
+            // a host setting consistent derivatives): the integration continues from its front.
+            let settings = Settings {
+                same_system: raw == self.held.end && der == self.held.der,
+                ..self.settings
+            };
             fluid_state.t = t;
             fluid_state
-                .integrate_to(&ode, &self.settings, t_end)
+                .integrate_to(&ode, &settings, t_end)
                 .map_err(solve_error)?;
         }
         let o = self.eval(end, &fluid_state.y).map_err(|e| {

@@ -17,11 +17,11 @@ use crate::physics::vehicle::geometry::{yw, VehicleGeometry, N_DOF, N_STATIONS, 
 use crate::physics::vehicle::hp_station::Sizing;
 use crate::physics::vehicle::mass_matrix::Inertia;
 use crate::physics::vehicle::ode::{OrificeInput, VehicleOde, N_MAX};
-use crate::physics::vehicle::terrain::{Bump, Drive, Harmonic, RoadInput, Terrain};
+use crate::physics::vehicle::terrain::{Bump, Crossings, Drive, Harmonic, RoadInput, Terrain};
 use crate::physics::vehicle::torsion_bar::TorsionBar;
 use crate::physics::vehicle::track::TrackParams;
 use crate::physics::vehicle::{StationDomainError, StationKind, StationState, Vehicle as VehiclePhysics};
-use crate::solver::{Method, SolveError, Settings, SolverState, STATE_HEADER_LEN};
+use crate::solver::{Method, SolveError, Settings, SolverState, Stats, STATE_HEADER_LEN};
 
 /// Generated interface (build.rs from modelDescription/TrackedVehicle.xml).
 pub mod gen {
@@ -76,18 +76,20 @@ const CAV_OUT: [usize; N_STATIONS] = [
 /// Arm rotation beyond which the small-angle model is far outside its validity (N20).
 pub const THETA_WARN: f64 = 0.6;
 
-/// Version of the serialized dynamic state.
-const STATE_VERSION: u64 = 1;
+/// Version of the serialized dynamic state (2: the integration front and its continuous
+/// extension, the forward acceleration).
+const STATE_VERSION: u64 = 2;
 
 /// Mechanical states only (no compressible strut).
 const N_SMALL: usize = N_MECH;
 
 /// The integration state, sized for the configuration: the explicit method's arithmetic on 14
-/// states when no strut is compressible (the benchmark case), else padded to [`N_MAX`].
-#[derive(Clone, Copy, Debug)]
+/// states when no strut is compressible (the benchmark case), else padded to [`N_MAX`] (boxed:
+/// the enum stays the size of the small state, which a step copies).
+#[derive(Clone, Debug)]
 enum Integ {
     Small(SolverState<N_SMALL>),
-    Full(SolverState<N_MAX>),
+    Full(Box<SolverState<N_MAX>>),
 }
 
 impl Integ {
@@ -111,6 +113,8 @@ pub struct Vehicle {
     /// Immutable physics (kinematics, factored mass matrix, stations), shared between copies.
     phys: Arc<VehiclePhysics>,
     terrain: Terrain,
+    /// The bump's event distances (entry, centre, exit of every wheel), ascending.
+    bump_events: [f64; 3 * N_STATIONS],
     settings: Settings,
     /// Time, state y = (q, q̇, internal states) and step-size memory.
     integ: Integ,
@@ -118,6 +122,8 @@ pub struct Vehicle {
     x: f64,
     /// Forward speed, terrain input and orifice factors at the current time (for the outputs).
     v_x: f64,
+    /// Forward acceleration (the derivative of the v_x input) during the last step.
+    a_x: f64,
     road: RoadInput,
     orifice: OrificeInput,
     warned_theta: bool,
@@ -127,7 +133,13 @@ pub struct Vehicle {
     current: Option<Evaluation>,
 }
 
-type Evaluation = ([f64; N_DOF], [StationState; N_STATIONS], [f64; N_STATIONS]);
+/// Accelerations, station states and terrain elevations at one instant.
+#[derive(Clone, Copy, Debug, Default)]
+struct Evaluation {
+    acc: [f64; N_DOF],
+    stations: [StationState; N_STATIONS],
+    y_r: [f64; N_STATIONS],
+}
 
 fn kinds_of(values: &Values) -> Result<[StationKind; N_STATIONS], ModelError> {
     let mut kinds = [StationKind::TorsionBar; N_STATIONS];
@@ -313,6 +325,14 @@ impl Vehicle {
         &self.integ.y()[..self.phys.n_states()]
     }
 
+    /// The integrator's counters since the start (diagnostics; not part of the FMU state).
+    pub fn solver_stats(&self) -> Stats {
+        match &self.integ {
+            Integ::Small(s) => s.stats,
+            Integ::Full(s) => s.stats,
+        }
+    }
+
     /// The physics behind this instance.
     pub fn physics(&self) -> &VehiclePhysics {
         &self.phys
@@ -322,22 +342,17 @@ impl Vehicle {
         self.terrain.elevations(t, self.x, &self.road)
     }
 
-    fn evaluate(&self) -> Result<Evaluation, StationDomainError> {
-        if let Some(e) = self.current {
-            return Ok(e);
-        }
-        self.evaluate_now()
-    }
-
     fn evaluate_now(&self) -> Result<Evaluation, StationDomainError> {
         let t = self.time();
-        let y_r = self.elevations(t);
-        let (acc, st) = self.phys.evaluate(self.state(), &y_r, &self.orifice.at(t))?;
-        Ok((acc, st, y_r))
+        let mut e = Evaluation { y_r: self.elevations(t), ..Default::default() };
+        self.phys.evaluate_into(self.state(), &e.y_r, &self.orifice.at(t), &mut e.acc, &mut e.stations)?;
+        Ok(e)
     }
 
-    fn warn_validity(&mut self, st: &[StationState; N_STATIONS], log: &mut dyn Log) {
+    fn warn_validity(&mut self, log: &mut dyn Log) {
         let t = self.time();
+        let Some(e) = &self.current else { return };
+        let st = &e.stations;
         if !self.warned_theta {
             if let Some((i, s)) = st.iter().enumerate().find(|(_, s)| s.theta.abs() > THETA_WARN) {
                 self.warned_theta = true;
@@ -364,14 +379,6 @@ impl Vehicle {
         }
     }
 
-    /// Integrate from the current time to `t_end` with the given step inputs.
-    fn advance(&mut self, t_end: f64, drive: Drive, road: RoadInput, orifice: OrificeInput, breaks: &[f64]) -> Result<(), ModelError> {
-        let ode = VehicleOde { vehicle: &self.phys, terrain: &self.terrain, drive, road, orifice, breaks };
-        match &mut self.integ {
-            Integ::Small(s) => s.integrate_to(&ode, &self.settings, t_end).map_err(domain_message),
-            Integ::Full(s) => s.integrate_to(&ode, &self.settings, t_end).map_err(domain_message),
-        }
-    }
 }
 
 impl Model for Vehicle {
@@ -416,15 +423,21 @@ impl Model for Vehicle {
         } else {
             let mut y = [0.0; N_MAX];
             y[..y0.len()].copy_from_slice(&y0);
-            Integ::Full(SolverState::new(t0, y))
+            Integ::Full(Box::new(SolverState::new(t0, y)))
+        };
+        let bump_events = match &terrain {
+            Terrain::Bump(b) => b.event_distances(),
+            _ => [0.0; 3 * N_STATIONS],
         };
         Ok(Vehicle {
             phys: Arc::new(phys),
             terrain,
+            bump_events,
             settings,
             integ,
             x: 0.0,
             v_x,
+            a_x: 0.0,
             road,
             orifice,
             warned_theta: false,
@@ -480,39 +493,85 @@ impl Model for Vehicle {
                 return Err(ModelError::error(format!("y_R[{}] = {} m (derivative {}) is not finite", i + 1, road.y[i], road.dy[i])));
             }
         }
+        // The same system as in the last step: the inputs are the exact continuation of the
+        // last step's (the speed, and the orifice factors and terrain inputs where they are
+        // used, at their extrapolated values with the same derivatives; the bump and the
+        // harmonic terrain are internal). Then the integration continues from its front and its
+        // last step may run up to h_max past the step's end, so the breakpoints and the orifice
+        // factors' positivity are taken over that horizon.
+        let hp = |i: usize| matches!(self.phys.stations[i], StationModel::Hydropneumatic(..));
+        let (u_prev, y_prev) = (self.orifice.at(t), self.road.at(t));
+        let mut continues = v_c == self.v_x
+            && a_c == self.a_x
+            && (0..N_STATIONS).all(|i| !hp(i) || (orifice.u[i] == u_prev[i] && orifice.du[i] == self.orifice.du[i]))
+            && (self.terrain != Terrain::Input || (road.y == y_prev && road.dy == self.road.dy));
+        let horizon = h + self.settings.h_max;
+        if continues {
+            let u_far = orifice.at(t + horizon);
+            continues = (0..N_STATIONS).all(|i| !hp(i) || u_far[i] > 0.0);
+        }
+        let settings = Settings { same_system: continues, ..self.settings };
         let drive = Drive { t_c: t, x_c: self.x, v_c, a_c };
-        // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18).
+        // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18),
+        // unless the bump is out of reach of this step (behind the vehicle, or far ahead).
+        let reach = if continues { horizon } else { h };
+        let span = reach * (v_c.abs() + 0.5 * a_c.abs() * reach);
+        let (first, last) = (self.bump_events[0], self.bump_events[3 * N_STATIONS - 1]);
         let breaks = match &self.terrain {
-            Terrain::Bump(b) => drive.crossing_times(h, &b.event_distances()),
-            _ => Vec::new(),
+            Terrain::Bump(_) if first <= self.x + span && last >= self.x - span => {
+                drive.crossing_times(reach, &self.bump_events)
+            }
+            _ => Crossings::default(),
         };
-        let before = (self.integ, self.x, self.v_x, self.road, self.orifice);
-        self.advance(t + h, drive, road, orifice, &breaks)?;
-        self.x = drive.distance(t + h);
-        self.v_x = drive.speed(t + h);
+        let t_end = t + h;
+        let x_end = drive.distance(t_end);
+        let ode = VehicleOde { vehicle: &self.phys, terrain: &self.terrain, drive, road, orifice, breaks: &breaks };
+        // Commit only a state whose outputs can be evaluated (they are, once, here, in place).
+        let (phys, terrain, n) = (&*self.phys, &self.terrain, self.phys.n_states());
+        let e = self.current.get_or_insert_with(Evaluation::default);
+        let mut outputs_at = |y: &[f64]| -> Result<(), StationDomainError> {
+            e.y_r = terrain.elevations(t_end, x_end, &road);
+            phys.evaluate_into(&y[..n], &e.y_r, &orifice.at(t_end), &mut e.acc, &mut e.stations)
+        };
+        let verdict = match &mut self.integ {
+            Integ::Small(s) => s.integrate_to_checked(&ode, &settings, t_end, |y| outputs_at(y)),
+            Integ::Full(s) => s.integrate_to_checked(&ode, &settings, t_end, |y| outputs_at(y)),
+        };
+        let failed = |m: ModelError, current: &mut Option<Evaluation>| {
+            // The state is unchanged; its outputs are evaluated anew when asked for.
+            *current = None;
+            Err(m)
+        };
+        match verdict {
+            Err(e) => return failed(domain_message(e), &mut self.current),
+            Ok(Err(e)) => return failed(ModelError::discard(format!("at t = {t_end} s the {e}")), &mut self.current),
+            Ok(Ok(())) => {}
+        }
+        self.x = x_end;
+        self.v_x = drive.speed(t_end);
+        self.a_x = a_c;
         self.road = road;
         self.orifice = orifice;
-        match self.evaluate_now() {
-            Ok(e) => {
-                self.current = Some(e);
-                self.warn_validity(&e.1, log);
-            }
-            Err(e) => {
-                // Commit only a state whose outputs can be evaluated.
-                (self.integ, self.x, self.v_x, self.road, self.orifice) = before;
-                return Err(ModelError::discard(format!("at t = {} s the {e}", t + h)));
-            }
-        }
+        self.warn_validity(log);
         Ok(())
     }
 
     fn outputs(&self, values: &mut Values) {
         values.reals[real::STRUT_F_STATIC] = self.phys.f_static;
-        let Ok((acc, st, y_r)) = self.evaluate() else {
-            // The committed state is always inside the domain (do_step checks it); keep the
-            // previous outputs otherwise.
-            return;
+        let fresh;
+        let e = match &self.current {
+            Some(e) => e,
+            None => match self.evaluate_now() {
+                Ok(e) => {
+                    fresh = e;
+                    &fresh
+                }
+                // The committed state is always inside the domain (do_step checks it); keep
+                // the previous outputs otherwise.
+                Err(_) => return,
+            },
         };
+        let (acc, st, y_r) = (&e.acc, &e.stations, &e.y_r);
         let r = &mut values.reals;
         let y = self.state();
         let (q, qd) = (&y[..N_DOF], &y[N_DOF..N_MECH]);
@@ -612,6 +671,7 @@ impl Model for Vehicle {
         }
         state_bytes::put_f64(out, self.x);
         state_bytes::put_f64(out, self.v_x);
+        state_bytes::put_f64(out, self.a_x);
         state_bytes::put_f64(out, self.road.t_c);
         for i in 0..N_STATIONS {
             state_bytes::put_f64(out, self.road.y[i]);
@@ -636,8 +696,8 @@ impl Model for Vehicle {
         let expect = self.integ.to_f64s().len();
         if n != expect {
             return Err(ModelError::error(format!(
-                "serialized vehicle state has {n} numbers, this configuration has {expect} (N = {} states + {STATE_HEADER_LEN})",
-                expect - STATE_HEADER_LEN
+                "serialized vehicle state has {n} numbers, this configuration has {expect} (integrator image of N = {} states)",
+                (expect - STATE_HEADER_LEN) / 8
             )));
         }
         let mut img = vec![0.0; n];
@@ -646,6 +706,7 @@ impl Model for Vehicle {
         }
         let x = rd.f64()?;
         let v_x = rd.f64()?;
+        let a_x = rd.f64()?;
         let mut road = RoadInput { t_c: rd.f64()?, y: [0.0; N_STATIONS], dy: [0.0; N_STATIONS] };
         for i in 0..N_STATIONS {
             road.y[i] = rd.f64()?;
@@ -660,17 +721,18 @@ impl Model for Vehicle {
         let warned_cavitation = rd.bool()?;
         rd.finish()?;
         let corrupted = || ModelError::error("serialized vehicle state is corrupted (integration state out of range)");
-        let integ = match self.integ {
+        let integ = match &self.integ {
             Integ::Small(_) => Integ::Small(SolverState::from_f64s(&img).ok_or_else(corrupted)?),
-            Integ::Full(_) => Integ::Full(SolverState::from_f64s(&img).ok_or_else(corrupted)?),
+            Integ::Full(_) => Integ::Full(Box::new(SolverState::from_f64s(&img).ok_or_else(corrupted)?)),
         };
-        let scalars = [x, v_x, road.t_c, orifice.t_c];
+        let scalars = [x, v_x, a_x, road.t_c, orifice.t_c];
         if scalars.iter().chain(&road.y).chain(&road.dy).chain(&orifice.u).chain(&orifice.du).any(|v| !v.is_finite()) {
             return Err(ModelError::error("serialized vehicle state holds non-finite numbers"));
         }
         self.integ = integ;
         self.x = x;
         self.v_x = v_x;
+        self.a_x = a_x;
         self.road = road;
         self.orifice = orifice;
         self.warned_theta = warned_theta;
@@ -820,6 +882,93 @@ mod tests {
         }
         assert_eq!(a.state(), b.state());
         assert!(b.read_state(&blob[..blob.len() - 3]).is_err());
+    }
+
+    /// Hull bounce, pitch and wheel 1 every 10 ms over the 0.3048 m bump at 6.94 m/s, for
+    /// communication step `h` and tolerance `rtol`.
+    fn bump_trajectory(kinds: [i32; 5], h: f64, rtol: f64) -> Vec<[f64; 3]> {
+        let mut v = values();
+        for (slot, k) in KIND_SLOTS.iter().zip(kinds) {
+            v.integers[*slot] = k;
+        }
+        v.reals[real::TERRAIN_R_B] = 0.3048;
+        v.reals[real::V_X] = 6.94;
+        let exp = Experiment { tolerance: rtol, ..experiment() };
+        let mut m = Vehicle::initialize(&v, &exp, &mut NoLog).unwrap();
+        let ders = vec![0.0; v.reals.len()];
+        let mut out = v.clone();
+        let per = (0.01 / h).round() as usize;
+        let mut traj = Vec::new();
+        for k in 0..(2.0 / h).round() as usize {
+            let t = k as f64 * h;
+            let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+            m.do_step(t, h, &v, &inputs, &mut NoLog).unwrap();
+            if (k + 1) % per == 0 {
+                m.outputs(&mut out);
+                traj.push([out.reals[real::Y_H], out.reals[real::PHI_H], out.reals[real::WHEEL_1_Y]]);
+            }
+        }
+        traj
+    }
+
+    #[test]
+    fn communication_steps_agree_within_tolerance_over_the_bump() {
+        // 1 ms and 10 ms steps (the integrator's steps running past the communication points,
+        // the outputs interpolated) against a tight-tolerance run. Measured worst deviation at
+        // rtol 1e-6: 6.5e-6 m conventional, 2.3e-6 m hydropneumatic, on motions of 0.1-0.3 m
+        // (the steps stop short of the arm stops and the damper's break; without that, about
+        // 2e-5 m).
+        for kinds in [[2, 1, 1, 1, 2], [3, 1, 1, 1, 3]] {
+            let reference = bump_trajectory(kinds, 1e-3, 1e-10);
+            for h in [1e-3, 1e-2] {
+                let traj = bump_trajectory(kinds, h, 1e-6);
+                let worst = traj
+                    .iter()
+                    .zip(&reference)
+                    .flat_map(|(a, b)| (0..3).map(move |j| (a[j] - b[j]).abs()))
+                    .fold(0.0, f64::max);
+                assert!(worst < 2e-5, "{kinds:?}, h = {h}: {worst:e}");
+            }
+        }
+    }
+
+    /// On flat ground (terrain inputs at 0) every configuration stays exactly at its static
+    /// state: the outputs keep their bits step after step (no drift, no decay into subnormal
+    /// numbers).
+    #[test]
+    fn at_rest_the_outputs_keep_their_bits() {
+        for (kinds, fluid) in [
+            ([2, 1, 1, 1, 2], enums::fluid::INCOMPRESSIBLE),
+            ([3, 1, 1, 1, 3], enums::fluid::INCOMPRESSIBLE),
+            ([3, 3, 3, 3, 3], enums::fluid::COMPRESSIBLE),
+        ] {
+            let mut v = values();
+            for (slot, k) in KIND_SLOTS.iter().zip(kinds) {
+                v.integers[*slot] = k;
+            }
+            v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::INPUT;
+            v.integers[integer::STRUT_FLUID] = fluid;
+            v.reals[real::STRUT_M_FP] = 1.0;
+            let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
+            let ders = vec![0.0; v.reals.len()];
+            let mut out = v.clone();
+            m.outputs(&mut out);
+            let first: Vec<u64> = out.reals.iter().map(|x| x.to_bits()).collect();
+            for k in 0..2000 {
+                let t = k as f64 * 1e-2;
+                let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+                m.do_step(t, 1e-2, &v, &inputs, &mut NoLog).unwrap();
+                m.outputs(&mut out);
+                let bits: Vec<u64> = out.reals.iter().map(|x| x.to_bits()).collect();
+                let moved: Vec<&str> = gen::INFO
+                    .variables
+                    .iter()
+                    .filter(|var| var.ty == crate::model::VarType::Real && bits[var.slot] != first[var.slot] && var.name != "x")
+                    .map(|var| var.name)
+                    .collect();
+                assert!(moved.is_empty(), "{kinds:?} at t = {}: {moved:?} moved", t + 1e-2);
+            }
+        }
     }
 
     #[test]

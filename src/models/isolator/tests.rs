@@ -36,7 +36,8 @@ fn default_experiment_runs_ten_seconds_and_matches_the_physics() {
     });
     use gen::real as r;
     let z = v.reals[r::Z_P];
-    // The physics integrated directly with the same settings (h_max = 10 ms).
+    // The physics integrated directly with the same settings (h_max = 10 ms; the analytic
+    // excitation makes every call continue the same system).
     let iso = IsolatorPhysics::new(
         500.0,
         &crate::physics::strut::StrutParams::default(),
@@ -53,6 +54,7 @@ fn default_experiment_runs_ten_seconds_and_matches_the_physics() {
     let s = Settings {
         rtol: 1e-6,
         h_max: 0.01,
+        same_system: true,
         ..Settings::default()
     };
     let mut st = SolverState::new(0.0, [0.0; 2]);
@@ -270,4 +272,46 @@ fn rk4_beyond_the_compressible_stability_limit_warns() {
     let fine = z_p_at_2s(RK4, 5e-7, &mut log);
     assert!(log.0.is_empty(), "{:?}", log.0);
     assert!((fine - reference).abs() < 1e-6, "{fine} vs {reference}");
+}
+
+/// With the base at rest (inputs held at 0) every variant stays exactly at rest: the outputs
+/// keep their bits step after step (no drift, no decay into subnormal numbers).
+#[test]
+fn at_rest_the_outputs_keep_their_bits() {
+    use gen::enums;
+    for (fluid, spring) in [
+        (enums::fluid::INCOMPRESSIBLE, enums::spring::HYDROPNEUMATIC),
+        (enums::fluid::COMPRESSIBLE, enums::spring::HYDROPNEUMATIC),
+        (enums::fluid::INCOMPRESSIBLE, enums::spring::LINEAR),
+    ] {
+        let mut v = values();
+        v.integers[gen::integer::EXCITATION_KIND] = enums::excitation_kind::INPUT;
+        v.integers[gen::integer::STRUT_FLUID] = fluid;
+        v.integers[gen::integer::SPRING] = spring;
+        let mut first = None;
+        run(&mut v, 20.0, 1e-3, |_, v| {
+            let bits: Vec<u64> = v.reals.iter().map(|x| x.to_bits()).collect();
+            match &first {
+                None => first = Some(bits),
+                Some(f) => {
+                    let moved: Vec<String> = gen::INFO
+                        .variables
+                        .iter()
+                        .filter(|var| {
+                            var.ty == crate::model::VarType::Real && f[var.slot] != bits[var.slot]
+                        })
+                        .map(|var| {
+                            format!(
+                                "{} {:e} -> {:e}",
+                                var.name,
+                                f64::from_bits(f[var.slot]),
+                                v.reals[var.slot]
+                            )
+                        })
+                        .collect();
+                    assert!(moved.is_empty(), "{fluid} {spring}: {moved:?}");
+                }
+            }
+        });
+    }
 }

@@ -137,6 +137,8 @@ pub struct Vehicle {
     /// Static force of the hydropneumatic stations (N17), N.
     pub f_static: f64,
     n_states: usize,
+    /// Absolute-tolerance scales of the state vector (padded with 1 up to N_MAX).
+    scales: [f64; super::ode::N_MAX],
 }
 
 impl Vehicle {
@@ -184,17 +186,41 @@ impl Vehicle {
         }
         let mass = MassMatrix::new(&kin, &p.inertia, &m_axial)?;
         let stations: [StationModel; N_STATIONS] = stations.try_into().expect("five stations");
-        Ok((
-            Vehicle {
-                kin,
-                mass,
-                track,
-                stations,
-                f_static,
-                n_states: offset,
-            },
-            warnings,
-        ))
+        let mut v = Vehicle {
+            kin,
+            mass,
+            track,
+            stations,
+            f_static,
+            n_states: offset,
+            scales: [1.0; super::ode::N_MAX],
+        };
+        v.scales = v.typical_magnitudes();
+        Ok((v, warnings))
+    }
+
+    /// Absolute-tolerance scales: 1 cm, 0.01 rad, 0.1 m/s, 0.1 rad/s; strut internal states
+    /// (z_fp, v_fp, p_1, p_2) by 1 cm, 0.1 m/s and the static gas pressure.
+    fn typical_magnitudes(&self) -> [f64; super::ode::N_MAX] {
+        let mut s = [1.0; super::ode::N_MAX];
+        for (k, v) in s.iter_mut().enumerate().take(N_MECH) {
+            *v = if k < N_DOF { 0.01 } else { 0.1 };
+        }
+        for m in &self.stations {
+            if let StationModel::Hydropneumatic(st, off) = m {
+                if st.compressible() {
+                    let p = st.strut.stat.p_3phi;
+                    s[*off..*off + 4].copy_from_slice(&[0.01, 0.1, p, p]);
+                }
+            }
+        }
+        s
+    }
+
+    /// Absolute-tolerance scale of each state (see [`Vehicle::typical_magnitudes`]), N_MAX long.
+    #[inline]
+    pub fn scales(&self) -> &[f64; super::ode::N_MAX] {
+        &self.scales
     }
 
     /// Total length of the state vector.
@@ -215,7 +241,9 @@ impl Vehicle {
         y
     }
 
-    /// Generalized forces Q and, for compressible struts, their internal rates into `dy`.
+    /// Generalized forces Q and, for compressible struts, their internal rates into `dy`;
+    /// with `states`, also the stations' kinematic and force states (all but the strut
+    /// outputs, which need the accelerations).
     #[inline]
     fn forces(
         &self,
@@ -223,6 +251,7 @@ impl Vehicle {
         y_r: &[f64; N_STATIONS],
         u: &[f64; N_STATIONS],
         dy: &mut [f64],
+        mut states: Option<&mut [StationState; N_STATIONS]>,
     ) -> Result<[f64; N_DOF], StationDomainError> {
         let mut q = [0.0; N_DOF];
         let mut qd = [0.0; N_DOF];
@@ -235,19 +264,38 @@ impl Vehicle {
             let (torque, axial) = match model {
                 StationModel::Conventional(c) => {
                     let rho = k.rho.eval(yh, ph, ywi);
+                    let torque = c.bar.torque(rho);
                     let fa = match &c.damper {
                         Some(d) => d.force(k.delta.eval(qd[YH], qd[PHI], qd[yw(i)])),
                         None => 0.0,
                     };
-                    (c.bar.torque(rho), fa)
+                    if let Some(st) = states.as_deref_mut() {
+                        let out = &mut st[i];
+                        out.theta = k.theta.eval(yh, ph, ywi);
+                        out.rho = rho;
+                        out.s = k.delta.eval(yh, ph, ywi);
+                        out.v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
+                        out.torque = torque;
+                        out.force = fa;
+                        out.strut = None;
+                    }
+                    (torque, fa)
                 }
-                StationModel::Hydropneumatic(st, off) => {
+                StationModel::Hydropneumatic(hp, off) => {
                     let s = k.delta.eval(yh, ph, ywi);
                     let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
-                    let n = st.n_states();
-                    let fa = st
+                    let n = hp.n_states();
+                    let fa = hp
                         .force_dyn(s, v, u[i], &y[*off..*off + n], &mut dy[*off..*off + n])
                         .map_err(|error| StationDomainError { station: i, error })?;
+                    if let Some(st) = states.as_deref_mut() {
+                        let out = &mut st[i];
+                        out.theta = k.theta.eval(yh, ph, ywi);
+                        out.rho = k.rho.eval(yh, ph, ywi);
+                        out.s = s;
+                        out.v = v;
+                        out.torque = 0.0;
+                    }
                     (0.0, fa)
                 }
             };
@@ -275,10 +323,42 @@ impl Vehicle {
         u: &[f64; N_STATIONS],
         dy: &mut [f64],
     ) -> Result<(), StationDomainError> {
-        let f = self.forces(y, y_r, u, dy)?;
+        let f = self.forces(y, y_r, u, dy, None)?;
         dy[..N_DOF].copy_from_slice(&y[N_DOF..N_MECH]);
         self.solve(&f, &mut dy[N_DOF..N_MECH]);
         Ok(())
+    }
+
+    /// Predicted time (s) from state `y` with derivative `dy` to the next kink of a station's
+    /// force law: a torsion bar reaching its arm stop, a damper its break velocity, a strut its
+    /// friction band edge or stop (linear predictions, see [`TorsionBar::time_to_stop`],
+    /// [`Damper::time_to_kink`], [`crate::physics::strut::Strut::time_to_kink`]). ∞ when none
+    /// is ahead.
+    pub fn time_to_kink(&self, y: &[f64], dy: &[f64]) -> f64 {
+        let (q, qd, qdd) = (&y[..N_DOF], &y[N_DOF..N_MECH], &dy[N_DOF..N_MECH]);
+        let mut tau = f64::INFINITY;
+        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
+            let w = yw(i);
+            match model {
+                StationModel::Conventional(c) => {
+                    let rho = k.rho.eval(q[YH], q[PHI], q[w]);
+                    let rho_dot = k.rho.eval(qd[YH], qd[PHI], qd[w]);
+                    tau = tau.min(c.bar.time_to_stop(rho, rho_dot));
+                    if let Some(d) = &c.damper {
+                        let v = k.delta.eval(qd[YH], qd[PHI], qd[w]);
+                        let a = k.delta.eval(qdd[YH], qdd[PHI], qdd[w]);
+                        tau = tau.min(d.time_to_kink(v, a));
+                    }
+                }
+                StationModel::Hydropneumatic(st, _) => {
+                    let s = k.delta.eval(q[YH], q[PHI], q[w]);
+                    let v = k.delta.eval(qd[YH], qd[PHI], qd[w]);
+                    let a = k.delta.eval(qdd[YH], qdd[PHI], qdd[w]);
+                    tau = tau.min(st.strut.time_to_kink(s, v, a));
+                }
+            }
+        }
+        tau
     }
 
     /// Accelerations q̈ and every station's state at `y`.
@@ -288,41 +368,37 @@ impl Vehicle {
         y_r: &[f64; N_STATIONS],
         u: &[f64; N_STATIONS],
     ) -> Result<([f64; N_DOF], [StationState; N_STATIONS]), StationDomainError> {
-        let mut dy = [0.0; super::ode::N_MAX];
-        let f = self.forces(y, y_r, u, &mut dy[..self.n_states])?;
         let mut acc = [0.0; N_DOF];
-        self.solve(&f, &mut acc);
-        let (q, qd) = (&y[..N_DOF], &y[N_DOF..N_MECH]);
         let mut st = [StationState::default(); N_STATIONS];
-        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
-            let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
-            let s = k.delta.eval(yh, ph, ywi);
-            let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
-            let rho = k.rho.eval(yh, ph, ywi);
-            let mut out = StationState {
-                theta: k.theta.eval(yh, ph, ywi),
-                rho,
-                s,
-                v,
-                ..Default::default()
-            };
-            match model {
-                StationModel::Conventional(c) => {
-                    out.torque = c.bar.torque(rho);
-                    out.force = c.damper.map_or(0.0, |d| d.force(v));
-                }
-                StationModel::Hydropneumatic(hp, off) => {
-                    let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
-                    let o = hp
-                        .outputs(s, v, a, u[i], &y[*off..*off + hp.n_states()])
-                        .map_err(|error| StationDomainError { station: i, error })?;
-                    out.force = o.f;
-                    out.strut = Some(o);
-                }
-            }
-            st[i] = out;
-        }
+        self.evaluate_into(y, y_r, u, &mut acc, &mut st)?;
         Ok((acc, st))
+    }
+
+    /// [`Vehicle::evaluate`] into the caller's arrays (no copies of the station states); on
+    /// error their content is unspecified.
+    pub fn evaluate_into(
+        &self,
+        y: &[f64],
+        y_r: &[f64; N_STATIONS],
+        u: &[f64; N_STATIONS],
+        acc: &mut [f64; N_DOF],
+        st: &mut [StationState; N_STATIONS],
+    ) -> Result<(), StationDomainError> {
+        let mut dy = [0.0; super::ode::N_MAX];
+        let f = self.forces(y, y_r, u, &mut dy[..self.n_states], Some(st))?;
+        self.solve(&f, acc);
+        for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
+            if let StationModel::Hydropneumatic(hp, off) = model {
+                let out = &mut st[i];
+                let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
+                let o = hp
+                    .outputs(out.s, out.v, a, u[i], &y[*off..*off + hp.n_states()])
+                    .map_err(|error| StationDomainError { station: i, error })?;
+                out.force = o.f;
+                out.strut = Some(o);
+            }
+        }
+        Ok(())
     }
 
     /// Mechanical energy about static: ½ q̇ᵀ M q̇ + U_track + Σ bar energy (J). Exact for
@@ -562,7 +638,7 @@ mod tests {
             };
             let breaks = match terrain {
                 Terrain::Bump(b) => drive.crossing_times(h_comm, &b.event_distances()),
-                _ => Vec::new(),
+                _ => Default::default(),
             };
             let ode = VehicleOde {
                 vehicle: v,

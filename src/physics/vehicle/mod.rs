@@ -29,6 +29,20 @@ pub use station::StationKind;
 /// Standard gravity (N1), m/s².
 pub const G_ACC: f64 = 9.81;
 
+/// Time (s) until `x`, changing at `rate`, reaches `edge`, but at least the time to travel
+/// `min_travel` (> 0) so that steps stay finite right at an edge; ∞ when the edge is behind or
+/// `x` does not move. Linear prediction for the step limits at the kinks of the force laws
+/// (docs/integrators.md); one division, only when an edge is ahead.
+#[inline]
+pub(crate) fn kink_ahead(x: f64, rate: f64, edge: f64, min_travel: f64) -> f64 {
+    let d = edge - x;
+    if d * rate > 0.0 || (d == 0.0 && rate != 0.0) {
+        d.abs().max(min_travel) / rate.abs()
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// An invalid parameter or design, with a message naming it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError(pub String);
