@@ -62,14 +62,14 @@
     <SimpleType name="Spring" description="Suspension spring of the isolator">
       <Enumeration>
         <Item name="hydropneumatic" value="1" description="The hydropneumatic strut (Ch. 2)"/>
-        <Item name="linear" value="2" description="Linear-spring comparator, K_lin from the static gas state, same orifice, friction and stops (eqs. 3.24-3.26, MODEL-NOTES N8)"/>
+        <Item name="linear" value="2" description="Linear-spring comparator, K_lin from the static gas state, same orifice, friction and stops (eqs. 3.24-3.26, note N8)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ExcitationKind" description="Base excitation of the isolator">
       <Enumeration>
         <Item name="input" value="1" description="Base motion from the inputs z_o, v_o, a_o"/>
         <Item name="rounded_step" value="2" description="Rounded step displacement (eq. 3.5)"/>
-        <Item name="rounded_pulse" value="3" description="Rounded pulse displacement (eq. 3.6, velocity per MODEL-NOTES N9)"/>
+        <Item name="rounded_pulse" value="3" description="Rounded pulse displacement (eq. 3.6, velocity per note N9)"/>
         <Item name="harmonic" value="4" description="z_o = Z sin(2 pi f (t - t_0)) from rest"/>
       </Enumeration>
     </SimpleType>
@@ -86,7 +86,7 @@
   <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-6" stepSize="0.01"/>
 
   <ModelVariables>
-    <!-- Strut parameters (Table 2.1, MODEL-NOTES N2-N5) -->
+    <!-- Strut parameters (Table 2.1, note N2-N5) -->
     <ScalarVariable name="strut.A_p" valueReference="1" causality="parameter" variability="fixed"
       description="A_p: cross-sectional area of the main piston (eqs. 2.1, 2.21)">
       <Real unit="m2" displayUnit="cm2" start="0.006" min="0"/>
@@ -120,7 +120,7 @@
       <Real unit="N" start="50" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.F_cf" valueReference="9" causality="parameter" variability="fixed"
-      description="F_cf: Coulomb seal friction of the floating piston, same law as F_f (eq. 2.26; not in Table 2.1, MODEL-NOTES N3)">
+      description="F_cf: Coulomb seal friction of the floating piston, same law as F_f (eq. 2.26; not in Table 2.1, note N3)">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.dv_p" valueReference="10" causality="parameter" variability="fixed"
@@ -148,11 +148,11 @@
       <Real unit="N/m" displayUnit="kN/m" start="3e7" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.d_1" valueReference="16" causality="parameter" variability="fixed"
-      description="d_1: compression travel from static equilibrium before the compression stop engages (eq. 2.18; 0.1 m, MODEL-NOTES N2)">
+      description="d_1: compression travel from static equilibrium before the compression stop engages (eq. 2.18; 0.1 m, note N2)">
       <Real unit="m" displayUnit="mm" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.d_2" valueReference="17" causality="parameter" variability="fixed"
-      description="d_2: extension travel from static equilibrium before the extension stop engages (eq. 2.18; 0.1 m, MODEL-NOTES N2)">
+      description="d_2: extension travel from static equilibrium before the extension stop engages (eq. 2.18; 0.1 m, note N2)">
       <Real unit="m" displayUnit="mm" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.fluid" valueReference="18" causality="parameter" variability="fixed"
@@ -164,15 +164,15 @@
       <Real unit="Pa" displayUnit="MPa" start="1.374e9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.V_1" valueReference="20" causality="parameter" variability="fixed"
-      description="V_1phi: static fluid volume of chamber I, compressible model only (eq. 2.45; MODEL-NOTES N4)">
+      description="V_1phi: static fluid volume of chamber I, compressible model only (eq. 2.45; note N4)">
       <Real unit="m3" displayUnit="l" start="0.0012" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.V_2" valueReference="21" causality="parameter" variability="fixed"
-      description="V_2phi: static fluid volume of chamber II, compressible model only (eq. 2.48; MODEL-NOTES N4)">
+      description="V_2phi: static fluid volume of chamber II, compressible model only (eq. 2.48; note N4)">
       <Real unit="m3" displayUnit="l" start="0.0012" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.dp_laminar" valueReference="22" causality="parameter" variability="fixed"
-      description="Delta p_t: pressure difference below which the orifice flow of eq. 2.42 is made linear, continuous at the threshold (compressible model; MODEL-NOTES N5)">
+      description="Delta p_t: pressure difference below which the orifice flow of eq. 2.42 is made linear, continuous at the threshold (compressible model; note N5)">
       <Real unit="Pa" start="10" min="0"/>
     </ScalarVariable>
 
@@ -244,7 +244,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="strut.cavitation" valueReference="114" causality="output" variability="discrete" initial="calculated"
-      description="True while the absolute pressure of a hydraulic chamber is below zero: the result is outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while the absolute pressure of a hydraulic chamber is below zero: the result is outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
 
@@ -262,7 +262,7 @@
       <Enumeration declaredType="ExcitationKind" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="excitation.Z" valueReference="304" causality="parameter" variability="fixed"
-      description="Z: amplitude of the base excitation, positive raises the base (eqs. 3.5, 3.6; MODEL-NOTES N9)">
+      description="Z: amplitude of the base excitation, positive raises the base (eqs. 3.5, 3.6; note N9)">
       <Real unit="m" displayUnit="mm" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="excitation.nu" valueReference="305" causality="parameter" variability="fixed"
@@ -270,7 +270,7 @@
       <Real start="15" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="excitation.omega_o" valueReference="306" causality="parameter" variability="fixed"
-      description="omega_o: reference frequency of the rounded step and pulse, the static natural frequency sqrt(K_lin/M) of the Table 2.1 isolator (eqs. 3.5, 3.6; MODEL-NOTES N9)">
+      description="omega_o: reference frequency of the rounded step and pulse, the static natural frequency sqrt(K_lin/M) of the Table 2.1 isolator (eqs. 3.5, 3.6; note N9)">
       <Real unit="rad/s" start="7.9159" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="excitation.f" valueReference="307" causality="parameter" variability="fixed"

@@ -69,7 +69,7 @@
   <DefaultExperiment startTime="0" stopTime="10" tolerance="1e-6" stepSize="0.01"/>
 
   <ModelVariables>
-    <!-- Strut parameters (Table 2.1, MODEL-NOTES N2-N5) -->
+    <!-- Strut parameters (Table 2.1, note N2-N5) -->
     <ScalarVariable name="strut.A_p" valueReference="1" causality="parameter" variability="fixed"
       description="A_p: cross-sectional area of the main piston (eqs. 2.1, 2.21)">
       <Real unit="m2" displayUnit="cm2" start="0.006" min="0"/>
@@ -103,7 +103,7 @@
       <Real unit="N" start="50" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.F_cf" valueReference="9" causality="parameter" variability="fixed"
-      description="F_cf: Coulomb seal friction of the floating piston, same law as F_f (eq. 2.26; not in Table 2.1, MODEL-NOTES N3)">
+      description="F_cf: Coulomb seal friction of the floating piston, same law as F_f (eq. 2.26; not in Table 2.1, note N3)">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.dv_p" valueReference="10" causality="parameter" variability="fixed"
@@ -131,11 +131,11 @@
       <Real unit="N/m" displayUnit="kN/m" start="3e7" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.d_1" valueReference="16" causality="parameter" variability="fixed"
-      description="d_1: compression travel from static equilibrium before the compression stop engages (eq. 2.18; 0.1 m, MODEL-NOTES N2)">
+      description="d_1: compression travel from static equilibrium before the compression stop engages (eq. 2.18; 0.1 m, note N2)">
       <Real unit="m" displayUnit="mm" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.d_2" valueReference="17" causality="parameter" variability="fixed"
-      description="d_2: extension travel from static equilibrium before the extension stop engages (eq. 2.18; 0.1 m, MODEL-NOTES N2)">
+      description="d_2: extension travel from static equilibrium before the extension stop engages (eq. 2.18; 0.1 m, note N2)">
       <Real unit="m" displayUnit="mm" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.fluid" valueReference="18" causality="parameter" variability="fixed"
@@ -147,15 +147,15 @@
       <Real unit="Pa" displayUnit="MPa" start="1.374e9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.V_1" valueReference="20" causality="parameter" variability="fixed"
-      description="V_1phi: static fluid volume of chamber I, compressible model only (eq. 2.45; MODEL-NOTES N4)">
+      description="V_1phi: static fluid volume of chamber I, compressible model only (eq. 2.45; note N4)">
       <Real unit="m3" displayUnit="l" start="0.0012" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.V_2" valueReference="21" causality="parameter" variability="fixed"
-      description="V_2phi: static fluid volume of chamber II, compressible model only (eq. 2.48; MODEL-NOTES N4)">
+      description="V_2phi: static fluid volume of chamber II, compressible model only (eq. 2.48; note N4)">
       <Real unit="m3" displayUnit="l" start="0.0012" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.dp_laminar" valueReference="22" causality="parameter" variability="fixed"
-      description="Delta p_t: pressure difference below which the orifice flow of eq. 2.42 is made linear, continuous at the threshold (compressible model; MODEL-NOTES N5)">
+      description="Delta p_t: pressure difference below which the orifice flow of eq. 2.42 is made linear, continuous at the threshold (compressible model; note N5)">
       <Real unit="Pa" start="10" min="0"/>
     </ScalarVariable>
 
@@ -227,7 +227,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="strut.cavitation" valueReference="114" causality="output" variability="discrete" initial="calculated"
-      description="True while the absolute pressure of a hydraulic chamber is below zero: the result is outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while the absolute pressure of a hydraulic chamber is below zero: the result is outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
 

@@ -55,16 +55,16 @@
   <TypeDefinitions>
     <SimpleType name="StationKind" description="Suspension element at a trailing-arm station">
       <Enumeration>
-        <Item name="torsion_bar" value="1" description="Torsion bar with elastic arm stops only (Table 4.2, MODEL-NOTES N14)"/>
-        <Item name="torsion_bar_damper" value="2" description="Torsion bar with arm stops and the piecewise-linear damper along the shock axis (Fig. 4.3, MODEL-NOTES N15)"/>
-        <Item name="hydropneumatic" value="3" description="Hydropneumatic strut along the shock axis, replacing torsion bar, arm stops and damper (Ch. 2, MODEL-NOTES N16)"/>
+        <Item name="torsion_bar" value="1" description="Torsion bar with elastic arm stops only (Table 4.2, note N14)"/>
+        <Item name="torsion_bar_damper" value="2" description="Torsion bar with arm stops and the piecewise-linear damper along the shock axis (Fig. 4.3, note N15)"/>
+        <Item name="hydropneumatic" value="3" description="Hydropneumatic strut along the shock axis, replacing torsion bar, arm stops and damper (Ch. 2, note N16)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TerrainKind" description="Terrain under the road wheels">
       <Enumeration>
         <Item name="input" value="1" description="Elevation under each wheel from the inputs y_R[1]..y_R[5]"/>
-        <Item name="bump" value="2" description="Semicircular bump of radius terrain.r_B, each wheel at its own position (Ch. 6.4, MODEL-NOTES N18)"/>
-        <Item name="harmonic" value="3" description="y_R = terrain.Y sin(2 pi terrain.f (t - t_start)) in phase at all wheels, from rest (Ch. 6.3, MODEL-NOTES N19)"/>
+        <Item name="bump" value="2" description="Semicircular bump of radius terrain.r_B, each wheel at its own position (Ch. 6.4, note N18)"/>
+        <Item name="harmonic" value="3" description="y_R = terrain.Y sin(2 pi terrain.f (t - t_start)) in phase at all wheels, from rest (Ch. 6.3, note N19)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Fluid" description="Hydraulic fluid model">
@@ -79,7 +79,7 @@
         <Item name="rk4" value="2" description="Fixed-step classical Runge-Kutta of order 4 with step solver.h_rk4 (the thesis's method)"/>
       </Enumeration>
     </SimpleType>
-    <SimpleType name="StrutSizing" description="How the static gas state of a hydropneumatic station is sized (MODEL-NOTES N17)">
+    <SimpleType name="StrutSizing" description="How the static gas state of a hydropneumatic station is sized (note N17)">
       <Enumeration>
         <Item name="equilibrium" value="1" description="Static strut force W/G = 19,896.6 N from exact virtual work (W = M_h g/5), P3phi = 1.7594 MPa"/>
         <Item name="thesis_A5" value="2" description="Static strut force W (R/r_s) cos(theta_o) = 9,023 N as printed in eq. A.5, P3phi = 0.8532 MPa"/>
@@ -97,7 +97,7 @@
   <DefaultExperiment startTime="0" stopTime="5" tolerance="1e-6" stepSize="0.001"/>
 
   <ModelVariables>
-    <!-- Strut parameters of hydropneumatic stations (Table 4.2, MODEL-NOTES N2-N5, N16, N17) -->
+    <!-- Strut parameters of hydropneumatic stations (Table 4.2, note N2-N5, N16, N17) -->
     <ScalarVariable name="strut.A_p" valueReference="1" causality="parameter" variability="fixed"
       description="A_p: cross-sectional area of the main piston (eqs. 2.1, 2.21; Table 4.2)">
       <Real unit="m2" displayUnit="cm2" start="0.012" min="0"/>
@@ -107,7 +107,7 @@
       <Real start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.M_fp" valueReference="3" causality="parameter" variability="fixed"
-      description="M_fp: floating piston mass (eqs. 2.26, 2.41); not in Table 4.2, 0 by default (MODEL-NOTES N16); the compressible model needs M_fp &gt; 0">
+      description="M_fp: floating piston mass (eqs. 2.26, 2.41); not in Table 4.2, 0 by default (note N16); the compressible model needs M_fp &gt; 0">
       <Real unit="kg" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.rho" valueReference="4" causality="parameter" variability="fixed"
@@ -131,7 +131,7 @@
       <Real unit="N" start="444.8" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.F_cf" valueReference="9" causality="parameter" variability="fixed"
-      description="F_cf: Coulomb seal friction of the floating piston, same law as F_f (eq. 2.26; not in Table 4.2, MODEL-NOTES N3)">
+      description="F_cf: Coulomb seal friction of the floating piston, same law as F_f (eq. 2.26; not in Table 4.2, note N3)">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.dv_p" valueReference="10" causality="parameter" variability="fixed"
@@ -155,19 +155,19 @@
       <Real unit="Pa" displayUnit="bar" start="101300" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.K_s" valueReference="15" causality="parameter" variability="fixed"
-      description="K_s: stiffness of the strut's elastic bump stops (eq. 2.18; not in Table 4.2, Chapter 2 value, MODEL-NOTES N16)">
+      description="K_s: stiffness of the strut's elastic bump stops (eq. 2.18; not in Table 4.2, Chapter 2 value, note N16)">
       <Real unit="N/m" displayUnit="kN/m" start="3e7" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.d_1" valueReference="16" causality="parameter" variability="fixed"
-      description="d_1: compression travel from static equilibrium before the strut's compression stop engages (eq. 2.18; MODEL-NOTES N2, N16)">
+      description="d_1: compression travel from static equilibrium before the strut's compression stop engages (eq. 2.18; note N2, N16)">
       <Real unit="m" displayUnit="mm" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.d_2" valueReference="17" causality="parameter" variability="fixed"
-      description="d_2: extension travel from static equilibrium before the strut's extension stop engages (eq. 2.18; MODEL-NOTES N2, N16)">
+      description="d_2: extension travel from static equilibrium before the strut's extension stop engages (eq. 2.18; note N2, N16)">
       <Real unit="m" displayUnit="mm" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.fluid" valueReference="18" causality="parameter" variability="fixed"
-      description="Hydraulic fluid model: incompressible (eqs. 2.25-2.38, default, MODEL-NOTES N16) or compressible with bulk modulus beta (eqs. 2.40-2.49)">
+      description="Hydraulic fluid model: incompressible (eqs. 2.25-2.38, default, note N16) or compressible with bulk modulus beta (eqs. 2.40-2.49)">
       <Enumeration declaredType="Fluid" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="strut.beta" valueReference="19" causality="parameter" variability="fixed"
@@ -175,19 +175,19 @@
       <Real unit="Pa" displayUnit="MPa" start="1.374e9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.V_1" valueReference="20" causality="parameter" variability="fixed"
-      description="V_1phi: static fluid volume of chamber I, compressible model only (eq. 2.45; MODEL-NOTES N4 rule, twice the volume swept from static to a stop for A_p = 0.012 m2)">
+      description="V_1phi: static fluid volume of chamber I, compressible model only (eq. 2.45; note N4 rule, twice the volume swept from static to a stop for A_p = 0.012 m2)">
       <Real unit="m3" displayUnit="l" start="0.0024" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.V_2" valueReference="21" causality="parameter" variability="fixed"
-      description="V_2phi: static fluid volume of chamber II, compressible model only (eq. 2.48; MODEL-NOTES N4 rule, twice the volume swept from static to a stop for A_p = 0.012 m2)">
+      description="V_2phi: static fluid volume of chamber II, compressible model only (eq. 2.48; note N4 rule, twice the volume swept from static to a stop for A_p = 0.012 m2)">
       <Real unit="m3" displayUnit="l" start="0.0024" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.dp_laminar" valueReference="22" causality="parameter" variability="fixed"
-      description="Delta p_t: pressure difference below which the orifice flow of eq. 2.42 is made linear, continuous at the threshold (compressible model; MODEL-NOTES N5)">
+      description="Delta p_t: pressure difference below which the orifice flow of eq. 2.42 is made linear, continuous at the threshold (compressible model; note N5)">
       <Real unit="Pa" start="10" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="strut.sizing" valueReference="23" causality="parameter" variability="fixed"
-      description="Static sizing of the struts (MODEL-NOTES N17): equilibrium (F_static = W/G = 19,896.6 N, default) or thesis_A5 (F_static = 9,023 N as printed in eq. A.5)">
+      description="Static sizing of the struts (note N17): equilibrium (F_static = W/G = 19,896.6 N, default) or thesis_A5 (F_static = 9,023 N as printed in eq. A.5)">
       <Enumeration declaredType="StrutSizing" start="1"/>
     </ScalarVariable>
 
@@ -215,11 +215,11 @@
       <Real unit="kg.m2" start="18437" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="hull.L_cg" valueReference="303" causality="parameter" variability="fixed"
-      description="L_cg: horizontal distance from the origin (front, sprocket end) to the hull c.g., rearward positive (Table 4.1, MODEL-NOTES N12)">
+      description="L_cg: horizontal distance from the origin (front, sprocket end) to the hull c.g., rearward positive (Table 4.1, note N12)">
       <Real unit="m" start="1.939"/>
     </ScalarVariable>
     <ScalarVariable name="hull.H_cg" valueReference="304" causality="parameter" variability="fixed"
-      description="H_cg: height of the hull c.g. above the trailing-arm pivots (Table 4.1, MODEL-NOTES N12)">
+      description="H_cg: height of the hull c.g. above the trailing-arm pivots (Table 4.1, note N12)">
       <Real unit="m" start="0.606"/>
     </ScalarVariable>
     <ScalarVariable name="hull.H_s" valueReference="305" causality="parameter" variability="fixed"
@@ -359,38 +359,38 @@
     </ScalarVariable>
     <!-- Torsion bars and dampers (Table 4.2) -->
     <ScalarVariable name="torsion_bar.K_t" valueReference="360" causality="parameter" variability="fixed"
-      description="K_t: torsion-bar rate within +-theta_b of static (Table 4.2, MODEL-NOTES N14)">
+      description="K_t: torsion-bar rate within +-theta_b of static (Table 4.2, note N14)">
       <Real unit="N.m/rad" displayUnit="kN.m/rad" start="19768" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="torsion_bar.K_t_stop" valueReference="361" causality="parameter" variability="fixed"
-      description="K_t_stop: total torsional rate with the arm on its elastic stop, beyond +-theta_b (Table 4.2, eq. 4.9, MODEL-NOTES N14)">
+      description="K_t_stop: total torsional rate with the arm on its elastic stop, beyond +-theta_b (Table 4.2, eq. 4.9, note N14)">
       <Real unit="N.m/rad" displayUnit="kN.m/rad" start="300000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="torsion_bar.theta_b" valueReference="362" causality="parameter" variability="fixed"
-      description="theta_b: twist from static before the arm reaches its stop (Table 4.2, MODEL-NOTES N14)">
+      description="theta_b: twist from static before the arm reaches its stop (Table 4.2, note N14)">
       <Real unit="rad" displayUnit="deg" start="0.401" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="damper.C_bleed_compression" valueReference="363" causality="parameter" variability="fixed"
-      description="Damper slope in compression below the break velocity, bleed control (Fig. 4.3, Table 4.2, MODEL-NOTES N15)">
+      description="Damper slope in compression below the break velocity, bleed control (Fig. 4.3, Table 4.2, note N15)">
       <Real unit="N.s/m" displayUnit="kN.s/m" start="45000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="damper.C_bleed_extension" valueReference="364" causality="parameter" variability="fixed"
-      description="Damper slope in extension below the break velocity, bleed control (Fig. 4.3, Table 4.2, MODEL-NOTES N15)">
+      description="Damper slope in extension below the break velocity, bleed control (Fig. 4.3, Table 4.2, note N15)">
       <Real unit="N.s/m" displayUnit="kN.s/m" start="45000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="damper.C_blowoff_compression" valueReference="365" causality="parameter" variability="fixed"
-      description="Damper slope in compression above the break velocity, blow-off control (Fig. 4.3, Table 4.2, MODEL-NOTES N15)">
+      description="Damper slope in compression above the break velocity, blow-off control (Fig. 4.3, Table 4.2, note N15)">
       <Real unit="N.s/m" displayUnit="kN.s/m" start="10200" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="damper.C_blowoff_extension" valueReference="366" causality="parameter" variability="fixed"
-      description="Damper slope in extension above the break velocity, blow-off control (Fig. 4.3, Table 4.2, MODEL-NOTES N15)">
+      description="Damper slope in extension above the break velocity, blow-off control (Fig. 4.3, Table 4.2, note N15)">
       <Real unit="N.s/m" displayUnit="kN.s/m" start="8300" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="damper.v_break" valueReference="367" causality="parameter" variability="fixed"
-      description="v_p: break velocity between bleed and blow-off control, the characteristic continuous there (Table 4.2, MODEL-NOTES N15)">
+      description="v_p: break velocity between bleed and blow-off control, the characteristic continuous there (Table 4.2, note N15)">
       <Real unit="m/s" start="0.4064" min="0"/>
     </ScalarVariable>
-    <!-- Terrain (Ch. 6.3, 6.4; MODEL-NOTES N18, N19) -->
+    <!-- Terrain (Ch. 6.3, 6.4; note N18, N19) -->
     <ScalarVariable name="terrain.kind" valueReference="370" causality="parameter" variability="fixed"
       description="Terrain under the wheels: input (y_R[i] inputs), bump (semicircle, default) or harmonic (in phase at all wheels)">
       <Enumeration declaredType="TerrainKind" start="2"/>
@@ -400,15 +400,15 @@
       <Real unit="m" displayUnit="mm" start="0.2032" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="terrain.x_o" valueReference="372" causality="parameter" variability="fixed"
-      description="x_o: distance from wheel 1's contact point to the bump centre at the start time (MODEL-NOTES N18)">
+      description="x_o: distance from wheel 1's contact point to the bump centre at the start time (note N18)">
       <Real unit="m" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="terrain.Y" valueReference="373" causality="parameter" variability="fixed"
-      description="Y: amplitude of the harmonic terrain (MODEL-NOTES N19)">
+      description="Y: amplitude of the harmonic terrain (note N19)">
       <Real unit="m" displayUnit="mm" start="0.025"/>
     </ScalarVariable>
     <ScalarVariable name="terrain.f" valueReference="374" causality="parameter" variability="fixed"
-      description="f: frequency of the harmonic terrain (MODEL-NOTES N19)">
+      description="f: frequency of the harmonic terrain (note N19)">
       <Real unit="Hz" start="1" min="0"/>
     </ScalarVariable>
     <!-- Inputs -->
@@ -688,28 +688,28 @@
       <Real unit="m3/s" displayUnit="l/min"/>
     </ScalarVariable>
     <ScalarVariable name="station[1].cavitation" valueReference="565" causality="output" variability="discrete" initial="calculated"
-      description="True while a hydraulic chamber of the strut at station 1 is below zero absolute pressure: outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while a hydraulic chamber of the strut at station 1 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="station[2].cavitation" valueReference="566" causality="output" variability="discrete" initial="calculated"
-      description="True while a hydraulic chamber of the strut at station 2 is below zero absolute pressure: outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while a hydraulic chamber of the strut at station 2 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="station[3].cavitation" valueReference="567" causality="output" variability="discrete" initial="calculated"
-      description="True while a hydraulic chamber of the strut at station 3 is below zero absolute pressure: outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while a hydraulic chamber of the strut at station 3 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="station[4].cavitation" valueReference="568" causality="output" variability="discrete" initial="calculated"
-      description="True while a hydraulic chamber of the strut at station 4 is below zero absolute pressure: outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while a hydraulic chamber of the strut at station 4 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="station[5].cavitation" valueReference="569" causality="output" variability="discrete" initial="calculated"
-      description="True while a hydraulic chamber of the strut at station 5 is below zero absolute pressure: outside the thesis model's physical validity (MODEL-NOTES N21)">
+      description="True while a hydraulic chamber of the strut at station 5 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
     </ScalarVariable>
     <!-- Calculated parameters -->
     <ScalarVariable name="strut.F_static" valueReference="601" causality="calculatedParameter" variability="fixed" initial="calculated"
-      description="Static force of each hydropneumatic strut from strut.sizing (MODEL-NOTES N17): W/G or W (R/r_s) cos(theta_o), W = M_h g/5">
+      description="Static force of each hydropneumatic strut from strut.sizing (note N17): W/G or W (R/r_s) cos(theta_o), W = M_h g/5">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
   </ModelVariables>

@@ -116,7 +116,7 @@ fn start_values_are_the_documented_defaults() {
     let values = Values::from_start(&isolator::INFO);
     use isolator::{enums, integer, real};
     assert_eq!(values.reals[real::STRUT_A_P], 0.006);
-    assert_eq!(values.reals[real::STRUT_D_1], 0.1); // MODEL-NOTES N2
+    assert_eq!(values.reals[real::STRUT_D_1], 0.1); // note N2
     assert_eq!(values.reals[real::STRUT_F_CF], 0.0); // N3
     assert_eq!(values.reals[real::STRUT_V_1], 1.2e-3); // N4
     assert_eq!(values.reals[real::STRUT_DP_LAMINAR], 10.0); // N5

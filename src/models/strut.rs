@@ -194,7 +194,7 @@ impl Watch {
             log.warning(&format!(
                 "at t = {t} s a hydraulic chamber's absolute pressure is below zero (p_1 = {:.6e} Pa, p_2 = {:.6e} Pa): \
                  the oil would cavitate, which the thesis model does not represent; results are outside its physical \
-                 validity while strut.cavitation is true (MODEL-NOTES N21). Warned once per run.",
+                 validity while strut.cavitation is true (note N21). Warned once per run.",
                 o.p_1, o.p_2
             ));
         } else if o.cavitation != self.cavitating && log.enabled(LogCategory::Events) {

@@ -5,7 +5,7 @@
 //! The forward speed `v_x` is an input, linear over a communication step (first-order input
 //! derivatives), so the distance travelled is known in closed form over the step; the times at
 //! which a wheel reaches an edge or the centre of the bump are then known in advance and become
-//! breakpoints of the integration (MODEL-NOTES N18).
+//! breakpoints of the integration (note N18).
 
 use std::sync::Arc;
 
@@ -358,7 +358,7 @@ impl Vehicle {
                 self.warned_theta = true;
                 log.warning(&format!(
                     "t = {t:.6} s: station[{}].theta = {:.3} rad is beyond the small-angle range |theta| <= {THETA_WARN} rad \
-                     of the thesis model (MODEL-NOTES N20); the model runs as stated (warned once per run)",
+                     of the thesis model (note N20); the model runs as stated (warned once per run)",
                     i + 1,
                     s.theta
                 ));
@@ -369,7 +369,7 @@ impl Vehicle {
                 self.warned_cavitation = true;
                 log.warning(&format!(
                     "t = {t:.6} s: station[{}] strut chamber pressure below zero (p_1 = {:.4e} Pa, p_2 = {:.4e} Pa): a real strut \
-                     would cavitate; the thesis model does not limit it (MODEL-NOTES N21; station[i].cavitation shows \
+                     would cavitate; the thesis model does not limit it (note N21; station[i].cavitation shows \
                      when; warned once per run)",
                     i + 1,
                     o.p_1,

@@ -1,4 +1,4 @@
-//! The linear-spring comparator of Ch. 3.5 (eqs. 3.24–3.26, MODEL-NOTES N8): the gas spring
+//! The linear-spring comparator of Ch. 3.5 (eqs. 3.24–3.26, note N8): the gas spring
 //! replaced by its static rate K_lin = γ P3φ A_p²/V3φ (eq. 3.25 with the static absolute
 //! pressure); same orifice, main-piston friction and bump stops; no floating-piston inertia.
 

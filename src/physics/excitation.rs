@@ -1,4 +1,4 @@
-//! Base excitations of Ch. 3.3 (MODEL-NOTES N9): rounded step (eq. 3.5), rounded pulse
+//! Base excitations of Ch. 3.3 (note N9): rounded step (eq. 3.5), rounded pulse
 //! (eq. 3.6 with N9's corrected velocity), harmonic; displacement, velocity and acceleration in
 //! closed form. Upward positive: a positive amplitude raises the base (the thesis's z points
 //! down, so its positive step lowers the base: that is a negative amplitude here).

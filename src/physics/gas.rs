@@ -20,7 +20,7 @@ impl StaticGas {
     /// Static gas state of a strut with main-piston area `a_p` (m²), floating-piston area `a_fp`
     /// (m²), precharge `p_g1` (Pa, absolute) and `v_g1` (m³), polytropic exponent `gamma`,
     /// atmospheric pressure `p_at` (Pa) under the static load `f_static` (N).
-    /// The floating piston's weight is neglected, as in eqs. 2.1–2.5 (MODEL-NOTES N7).
+    /// The floating piston's weight is neglected, as in eqs. 2.1–2.5 (note N7).
     pub fn new(
         a_p: f64,
         a_fp: f64,

@@ -1,6 +1,6 @@
 //! The thesis physics: pure functions and small structs, SI units, thesis equation numbers.
 //!
-//! Conventions (MODEL-NOTES N1): vertical displacements upward positive from static
+//! Conventions (note N1): vertical displacements upward positive from static
 //! equilibrium; strut compression positive when the strut shortens; strut forces positive when
 //! pushing the mounts apart; pressures absolute, Pa.
 //!

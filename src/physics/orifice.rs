@@ -8,7 +8,7 @@ pub struct Orifice {
     /// Half density over the squared total effective area: Δp = (ρ/2)·(Q/(n C_d A_o))², Pa s²/m⁶
     /// (eq. 2.22).
     pub r_turb: f64,
-    /// Threshold Δp_t of the laminar region of the compressible-fluid law, Pa (MODEL-NOTES N5).
+    /// Threshold Δp_t of the laminar region of the compressible-fluid law, Pa (note N5).
     pub dp_laminar: f64,
     /// Flow at the threshold, K_o·sqrt(Δp_t), m³/s.
     q_laminar: f64,
@@ -29,7 +29,7 @@ impl Orifice {
     }
 
     /// Pressure drop p_1 − p_2 (Pa) that drives the volume flow `q` (m³/s, positive from chamber I
-    /// to II) through the plate: turbulent law, not regularised (eq. 2.22, MODEL-NOTES N5).
+    /// to II) through the plate: turbulent law, not regularised (eq. 2.22, note N5).
     #[inline]
     pub fn pressure_drop(&self, q: f64) -> f64 {
         self.r_turb * q * q.abs() // eq. (2.22)
@@ -37,7 +37,7 @@ impl Orifice {
 
     /// Volume flow (m³/s, positive from I to II) driven by the pressure difference
     /// `dp = p_1 − p_2` (Pa): turbulent law of eq. 2.42 above Δp_t, linear below, continuous at
-    /// the threshold (MODEL-NOTES N5).
+    /// the threshold (note N5).
     #[inline]
     pub fn flow(&self, dp: f64) -> f64 {
         let a = dp.abs();

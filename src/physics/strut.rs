@@ -1,6 +1,6 @@
 //! The hydropneumatic strut (thesis Ch. 2, Fig. 2.5a) as a force element between two mounts.
 //!
-//! Conventions (MODEL-NOTES N1): compression `s` (m) is positive when the strut shortens, `v`
+//! Conventions (note N1): compression `s` (m) is positive when the strut shortens, `v`
 //! (m/s) and `a` (m/s²) are its first and second time derivatives, all measured from the static
 //! length; the force is positive when the strut pushes its mounts apart; pressures are absolute
 //! (Pa). The floating-piston travel `z_fp` (m) is measured relative to the cylinder from its
@@ -22,7 +22,7 @@ use super::gas::{GasSpring, StaticGas};
 use super::orifice::Orifice;
 use std::fmt;
 
-/// Standard gravity, m/s² (MODEL-NOTES N1).
+/// Standard gravity, m/s² (note N1).
 pub const G: f64 = 9.81;
 
 /// Hydraulic fluid model (`strut.fluid`).
@@ -53,7 +53,7 @@ pub struct StrutParams {
     pub a_o: f64,
     /// Main-piston seal friction F_f, N.
     pub f_f: f64,
-    /// Floating-piston seal friction F_cf, N (MODEL-NOTES N3).
+    /// Floating-piston seal friction F_cf, N (note N3).
     pub f_cf: f64,
     /// Viscous band half-width of the friction law δv_p, m/s (eq. 2.17).
     pub dv_p: f64,
@@ -84,7 +84,7 @@ pub struct StrutParams {
 }
 
 impl Default for StrutParams {
-    /// Table 2.1 with MODEL-NOTES N2–N5 (d = 0.1 m, F_cf = 0, V_1 = V_2 = 1.2 l, Δp_t = 10 Pa)
+    /// Table 2.1 with notes N2–N5 (d = 0.1 m, F_cf = 0, V_1 = V_2 = 1.2 l, Δp_t = 10 Pa)
     /// and β = 1.374e9 Pa (Ch. 2.3.3).
     fn default() -> Self {
         StrutParams {
@@ -250,7 +250,7 @@ pub struct StrutOutputs {
     /// Floating-piston inertia carried through the fluid (and, compressible, the fluid's own
     /// compliance between the two pistons), N.
     pub f_inertia: f64,
-    /// A hydraulic chamber's absolute pressure is below zero (MODEL-NOTES N21).
+    /// A hydraulic chamber's absolute pressure is below zero (note N21).
     pub cavitation: bool,
 }
 
@@ -348,7 +348,7 @@ impl Strut {
     }
 
     /// Linearised static rate of the gas spring at the main piston, K = γ P3φ A_p²/V3φ, N/m
-    /// (eqs. 2.14, 3.25; MODEL-NOTES N8).
+    /// (eqs. 2.14, 3.25; note N8).
     pub fn k_lin(&self) -> f64 {
         self.gas.static_rate(self.params.a_p)
     }
@@ -409,7 +409,7 @@ impl Strut {
     // ---------------------------------------------------------------- incompressible fluid
 
     /// Effective floating-piston mass on the compression acceleration, α² M_fp, kg (eq. 2.38:
-    /// the isolator's effective mass is M (1 + μ α²), MODEL-NOTES N7).
+    /// the isolator's effective mass is M (1 + μ α²), note N7).
     #[inline]
     pub fn fp_effective_mass(&self) -> f64 {
         self.params.alpha * self.params.alpha * self.params.m_fp

@@ -91,7 +91,7 @@ def drive(unpacked, start, h, t_end, road=None):
 
 
 def bump_profile(r_b, x_o, v_x):
-    """Elevations and their time derivatives under each wheel (MODEL-NOTES N18)."""
+    """Elevations and their time derivatives under each wheel (note N18)."""
     def road(t):
         y, dy = [], []
         for li in L:

@@ -1,5 +1,5 @@
 //! Piecewise-linear hydraulic shock absorber with bleed and blow-off control (Fig. 4.3,
-//! Table 4.2; MODEL-NOTES N15), acting along the shock axis on its compression rate δ̇.
+//! Table 4.2; note N15), acting along the shock axis on its compression rate δ̇.
 //!
 //! Below the break velocity the bleed slopes act; above it the blow-off slopes, the
 //! characteristic continuous at ±v_break. Force positive when it pushes the mounts apart, so it

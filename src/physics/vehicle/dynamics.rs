@@ -1,5 +1,5 @@
 //! The 7-DOF equations of motion about static equilibrium (Lagrange, A.1 with +∂D/∂q̇;
-//! MODEL-NOTES N13):
+//! note N13):
 //!
 //!   M q̈ = −∂U_track/∂q − Σ_i T_i(ρ_i) ∂ρ_i/∂q − Σ_i F_i ∂δ_i/∂q
 //!
@@ -71,7 +71,7 @@ impl VehicleParams {
     }
 }
 
-/// Table 4.2 strut with MODEL-NOTES N16 (stops K_s = 3e7 N/m, d = 0.1 m; M_fp = 0;
+/// Table 4.2 strut with note N16 (stops K_s = 3e7 N/m, d = 0.1 m; M_fp = 0;
 /// incompressible) and N4's chamber-volume rule for A_p = 0.012 m² (compressible variant).
 pub fn thesis_strut() -> StrutParams {
     StrutParams {

@@ -1,4 +1,4 @@
-//! Pitch-plane geometry of the tracked vehicle (Table 4.1, Fig. 4.4, 4.6, A.3; MODEL-NOTES N12)
+//! Pitch-plane geometry of the tracked vehicle (Table 4.1, Fig. 4.4, 4.6, A.3; note N12)
 //! and the small-motion kinematics of each trailing-arm station: the linear maps from the
 //! generalized coordinates q = (y_h, φ_h, y_w1 … y_w5) to the arm rotation θ_i (A.14), the
 //! torsion-bar twist ρ_i = θ_i − φ_h, the wheel's longitudinal motion x_wi (A.15) and the

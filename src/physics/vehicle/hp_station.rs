@@ -1,4 +1,4 @@
-//! A hydropneumatic station (Ch. 4.2, 6.1, App. A; MODEL-NOTES N16, N17): the strut of the
+//! A hydropneumatic station (Ch. 4.2, 6.1, App. A; note N16, N17): the strut of the
 //! strut FMUs (`crate::physics::strut`, one implementation) acting along the shock axis between
 //! mounts A_i and B_i, in place of torsion bar, arm stop and damper.
 //!

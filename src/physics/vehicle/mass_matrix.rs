@@ -3,7 +3,7 @@
 //!
 //! T = ½ M_h ẏ_h² + ½ J_h φ̇_h² + ½ Σ m_wi (ẏ_wi² + ẋ_wi²), ẋ_wi = b_i · q̇ (A.16), so
 //! M = diag(M_h, J_h, m_w1 … m_w5) + Σ m_wi b_i b_iᵀ: symmetric by construction (the printed
-//! matrix of (4.1)–(4.3) is not; MODEL-NOTES N13). Under the small-motion assumption b_i is
+//! matrix of (4.1)–(4.3) is not; note N13). Under the small-motion assumption b_i is
 //! constant, so M is built once and factored once.
 //!
 //! A hydropneumatic strut whose floating piston is folded into the incompressible model adds an

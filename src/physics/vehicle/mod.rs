@@ -1,5 +1,5 @@
 //! The thesis's 7-DOF pitch-plane model of a tracked vehicle with trailing-arm suspension
-//! (Chapter 4, Appendix A; MODEL-NOTES N12–N21), derived from the Lagrangian and written about
+//! (Chapter 4, Appendix A; note N12–N21), derived from the Lagrangian and written about
 //! static equilibrium. See docs/vehicle-model.md for the derivation and the misprints of the
 //! printed equations (4.1)–(4.3), (A.23)–(A.29).
 //!

@@ -1,4 +1,4 @@
-//! The suspension element at each trailing-arm station (Ch. 4.2, 6.1; MODEL-NOTES N14–N16).
+//! The suspension element at each trailing-arm station (Ch. 4.2, 6.1; note N14–N16).
 //!
 //! Every station has the same kinematics (geometry.rs); what acts on it depends on its kind:
 //! a torsion bar with arm stops (torque on the twist ρ_i), optionally a damper along the shock

@@ -1,4 +1,4 @@
-//! Terrain under each road wheel (Ch. 3.3, 6.3, 6.4; MODEL-NOTES N18, N19).
+//! Terrain under each road wheel (Ch. 3.3, 6.3, 6.4; note N18, N19).
 //!
 //! - `Bump`: the semicircular obstacle of radius r_B. Wheel i is at x_i(t) = x_o + (L_i − L_1)
 //!   − X(t) from the bump centre, X(t) = ∫ v_x dt the distance travelled, and sees

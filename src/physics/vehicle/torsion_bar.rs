@@ -1,4 +1,4 @@
-//! Torsion bar with elastic arm stops (Table 4.2, eq. 4.9, Fig. A.5; MODEL-NOTES N14).
+//! Torsion bar with elastic arm stops (Table 4.2, eq. 4.9, Fig. A.5; note N14).
 //!
 //! The stops are equivalent torsional springs in parallel with the bar: within ±θ_b of the
 //! static position the torque is K_t ρ; beyond, the total slope is K_t_stop. Symmetric about the

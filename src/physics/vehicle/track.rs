@@ -1,4 +1,4 @@
-//! Track and road-wheel tire elasticity (eq. 4.8 / A.19, A.17, A.18; MODEL-NOTES N13, N18).
+//! Track and road-wheel tire elasticity (eq. 4.8 / A.19, A.17, A.18; note N13, N18).
 //!
 //! Each wheel rests on the terrain through the track pad and the tire in series, a point
 //! contact of stiffness K_peff = K_p K_w / (K_p + K_w) that never lifts off (the thesis's
