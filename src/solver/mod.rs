@@ -1,20 +1,23 @@
 //! Integrators for the strut, isolator and vehicle ODEs, knowing nothing of FMI.
 //!
-//! - [`Method::DormandPrince`]: explicit Runge–Kutta 5(4) with PI step control, for the
-//!   non-stiff incompressible and linear-spring models;
+//! - [`Method::DormandPrince`]: explicit Runge–Kutta 5(4) with PI step control and its
+//!   4th-order continuous extension, for the non-stiff incompressible and linear-spring models;
 //! - [`Method::Rosenbrock`]: RODAS4 (Hairer–Wanner), a stiffly accurate, L-stable Rosenbrock
-//!   method of order 4(3) with a finite-difference Jacobian and a dense LU, for the stiff
-//!   compressible-fluid strut;
+//!   method of order 4(3) with an analytic or finite-difference Jacobian, a dense LU and its
+//!   3rd-order continuous extension, for the stiff compressible-fluid strut;
 //! - [`Method::Rk4`]: classical fixed-step Runge–Kutta (the thesis's method).
 //!
 //! Why these, and not a crate: see `docs/integrators.md`. In short, co-simulation needs
-//! "integrate exactly to t_end, atomically, with the step size carried across calls, the whole
-//! state plain f64s, and never step blindly across an input breakpoint"; the Rust ODE crates
-//! own their loop and state, so the coupling is ours and the methods are short.
+//! "report the state exactly at t_end, atomically, with the step size carried across calls, the
+//! whole state plain f64s, and never step blindly across an input breakpoint"; the Rust ODE
+//! crates own their loop and state, so the coupling is ours and the methods are short.
 //!
 //! A system is an [`OdeSystem`] of fixed dimension `N`; the integration state is a
-//! [`SolverState`] (time, state vector, step-size memory) that is `Copy`, serialisable to plain
-//! f64s, and advanced by [`SolverState::integrate_to`], which commits only on success.
+//! [`SolverState`] (the reported point, the front of the integration with the continuous
+//! extension of its last step, step-size memory) that is `Copy`, serialisable to plain f64s,
+//! and advanced by [`SolverState::integrate_to`], which commits only on success. For a system
+//! unchanged since the previous call ([`Settings::same_system`]) the last step runs past the
+//! call's end with its natural size and the state there is interpolated.
 
 // `!(x > 0.0)` is deliberate throughout: it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
