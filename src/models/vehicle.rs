@@ -87,6 +87,7 @@ const N_SMALL: usize = N_MECH;
 /// states when no strut is compressible (the benchmark case), else padded to [`N_MAX`] (boxed:
 /// the enum stays the size of the small state, which a step copies).
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // the small state inline on purpose: no allocation per copy
 enum Integ {
     Small(SolverState<N_SMALL>),
     Full(Box<SolverState<N_MAX>>),

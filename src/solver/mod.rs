@@ -186,9 +186,9 @@ impl DenseKind {
     }
     fn from_code(c: f64) -> Option<Self> {
         match c {
-            x if x == 0.0 => Some(DenseKind::None),
-            x if x == 1.0 => Some(DenseKind::DormandPrince),
-            x if x == 2.0 => Some(DenseKind::Rosenbrock),
+            0.0 => Some(DenseKind::None),
+            1.0 => Some(DenseKind::DormandPrince),
+            2.0 => Some(DenseKind::Rosenbrock),
             _ => None,
         }
     }
@@ -341,12 +341,12 @@ impl<const N: usize> SolverState<N> {
         let kind = DenseKind::from_code(v[6])?;
         let (t0, hd) = (v[7], v[8]);
         let f_known = match v[9] {
-            x if x == 0.0 => false,
-            x if x == 1.0 => true,
+            0.0 => false,
+            1.0 => true,
             _ => return None,
         };
         let limit_cache = match v[10] {
-            x if x == -1.0 => f64::INFINITY,
+            -1.0 => f64::INFINITY,
             x if x >= 0.0 => x,
             _ => return None,
         };

@@ -197,7 +197,9 @@ where
         let (hc51, hc52, hc53, hc54) = (C51 / hs, C52 / hs, C53 / hs, C54 / hs);
         let (hc61, hc62, hc63, hc64, hc65) = (C61 / hs, C62 / hs, C63 / hs, C64 / hs, C65 / hs);
         let mut fs = [0.0; N];
-        let stages = (|| -> Result<Option<(Vec_<N>, Vec_<N>, [Vec_<N>; 5])>, S::Error> {
+        // (solution, error estimate k6, stages k1 … k5 for the continuous extension)
+        type Stages<const N: usize> = Option<(Vec_<N>, Vec_<N>, [Vec_<N>; 5])>;
+        let stages = (|| -> Result<Stages<N>, S::Error> {
             let solve = |rhs: Vec_<N>| lu.solve(&rhs);
             let k1 = match solve(f0v + f_t * (hs * D1)) {
                 Some(k) => k,

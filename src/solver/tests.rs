@@ -466,7 +466,7 @@ fn a_decaying_state_comes_exactly_to_rest() {
         }
         assert_eq!(st.y[0], 0.0, "{method:?}");
         if same_system {
-            assert!(st.f_cache.map_or(true, |f| f == [0.0]), "{method:?}");
+            assert!(st.f_cache.is_none_or(|f| f == [0.0]), "{method:?}");
         }
     }
 }
