@@ -3,7 +3,7 @@
 Station configurations (``station[i].kind``: torsion_bar = 1, torsion_bar_damper = 2,
 hydropneumatic = 3): the thesis's conventional vehicle is (2, 1, 1, 1, 2), its hydropneumatic
 vehicle (3, 1, 1, 1, 3) (Ch. 6.1). ``sizing`` selects the static sizing of the struts
-(MODEL-NOTES N17: ``equilibrium`` or ``thesis_A5``); it has no effect without a strut.
+(N17 of docs/thesis-misprints.md: ``equilibrium`` or ``thesis_A5``); it has no effect without a strut.
 """
 
 from __future__ import annotations
@@ -154,7 +154,7 @@ def _harmonic_task(
     tol: float,
     settle_periods: int,
     max_time: float,
-    window: float = 10.0,
+    window: float = 50.0,
 ) -> dict:
     """Steady state under in-phase harmonic terrain y_R = Y w(t) sin(2 pi f t) at all wheels.
 
@@ -168,7 +168,9 @@ def _harmonic_task(
     road-wheel and hull resonances the arms ride on their stops, beyond theta_b, and the response
     stays aperiodic) reports, instead of its last period, the largest value of each
     transmissibility over the last ``window`` seconds: the envelope of the aperiodic response,
-    with ``converged`` False.
+    with ``converged`` False. With 50 s (100-600 periods) the envelope moves by up to about 10 %
+    with the window's position (measured with runs ending at 150, 200 and 250 s), hence the
+    comparison margin qualifiers.APERIODIC_MARGIN.
     """
     inst = _fmu.instance(fmu_path)
     inst.start({**params, "terrain.kind": "input"})
