@@ -11,7 +11,8 @@ of hydropneumatic_repro.qualifiers, the same as Chapter 5.
 
 Each test asserts every statement of its claim for every reading (``expect``: Y = reproduced,
 N = our model departs) and the measured numbers (1 % unless stated; values from aperiodic runs
-to 15 %, since they are the envelope of a response on its stops). Most of Chapter 6 is not
+to 15 %, since they are the envelope of a response on its stops; settling times to SETTLING,
+since the last crossing of a slowly decaying ringing is ill-conditioned). Most of Chapter 6 is not
 reproduced by the physically consistent model (N13: the printed equations of motion
 have misprints the thesis's own simulation may have carried; N17: neither sizing gives the
 thesis's strut; N19: the thesis gives no harmonic amplitude). Every test with an N names the claim
@@ -36,7 +37,14 @@ APERIODIC = 0.15
 """Relative tolerance of values taken from runs without a periodic steady state: their envelope
 moves by up to 11 % with the position of its 50 s window (runs ending at 150, 200, 250 s)."""
 HZ = 1e-6  # grid frequencies are exact
-S = 0.02  # s: settling and peak times
+S = 0.02  # s: peak times (the time of a maximum is well conditioned)
+SETTLING = 0.5
+"""Absolute tolerance (s) of settling times (the last time a response exceeds 5 % of r_B). They are
+ill-conditioned: the almost undamped middle stations ring with a slowly decaying envelope, so the
+last threshold crossing moves by whole ringing periods, up to about a second, when the amplitude
+changes by a few per cent. Making the vehicle integrator 3-10 times more accurate moved them by
+0.04-1.3 s; 0.5 s bounds what remains of that integrator contribution. A settling time is asserted
+to tell a response that settles early from one that rings through the 6 s record, not to 0.02 s."""
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -58,28 +66,28 @@ def test_C6_1_hull_bounce_transmissibility_lower_in_1_2_Hz_except_small_amplitud
     """C6.1 "considerably lower in 1-2 Hz" reproduced in three readings (-29 %, -23 %, -48 %);
     departs from C6.1 with the equilibrium sizing at Y = 0.025 m (4.75 vs 4.84 at 1.8 Hz, -2 %: the
     exactly sized strut is stiffer than the bar it replaces). With the equilibrium sizing at
-    0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.79 vs 6.09 at 2.1 Hz, both on the
+    0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.79 vs 6.32 at 2.1 Hz, both on the
     stops). "Lower above 7.5 Hz" departs from C6.1 in every reading: near the road-wheel resonances
-    the HP vehicle is lower at only 17-52 % of the grid points (0-62 % of the periodic ones)."""
+    the HP vehicle is lower at only 13-52 % of the grid points (0-64 % of the periodic ones)."""
     v = freq(C6.C6_1)
     expect(v[0], "NN", {"peak_1_2Hz_HP": 4.7451, "peak_1_2Hz_conv": 4.8426, "f_1_2Hz_HP": (1.8, HZ)})
     expect(v[1], "YN", {"peak_1_2Hz_HP": 4.058, "peak_1_2Hz_conv": 5.737, "peak_hull_HP": 5.785, "peak_hull_conv": 6.086}, rel=APERIODIC)
-    expect(v[2], "YN", {"peak_1_2Hz_HP": 3.7453, "f_1_2Hz_HP": (1.6, HZ), "peak_1_2Hz_conv": 4.8426, "frac_lower_above_7p5_periodic": (0.615, 0.01)})
+    expect(v[2], "YN", {"peak_1_2Hz_HP": 3.7453, "f_1_2Hz_HP": (1.6, HZ), "peak_1_2Hz_conv": 4.8426, "frac_lower_above_7p5_periodic": (0.643, 0.01)})
     expect(v[3], "YN", {"peak_1_2Hz_HP": 3.0056, "f_1_2Hz_HP": (1.7, HZ), "frac_lower_above_7p5_periodic": (0.0, 1e-9)})
 
 
-def test_C6_2_bounce_acceleration_resonant_peak_lower_except_equilibrium_response_above_not_slightly_larger():
-    """C6.2 "considerably lower resonant peak" reproduced with the thesis_A5 sizing (-27 %, -70 %);
-    departs from C6.2 with the equilibrium sizing (-3 % at 0.025 m; -9 % at 0.05 m, aperiodic
-    envelopes on the stops). "Slightly larger in 2.5-10 Hz" departs from C6.2 in every reading,
+def test_C6_2_bounce_acceleration_resonant_peak_lower_except_small_amplitude_equilibrium_response_above_not_slightly_larger():
+    """C6.2 "considerably lower resonant peak" reproduced with the thesis_A5 sizing (-27 %, -73 %)
+    and with the equilibrium sizing at 0.05 m (8.70 at 2.3 Hz vs 11.03 at 2.1 Hz, -21 %, aperiodic
+    envelopes on the stops); departs from C6.2 with the equilibrium sizing at 0.025 m (-3 %). "Slightly larger in 2.5-10 Hz" departs from C6.2 in every reading,
     at the periodic points alone too: at 0.025 m the HP vehicle is lower at half the points (down
     to -20 % / -31 %), at 0.05 m up to +44 % / +39 % larger."""
     v = freq(C6.C6_2)
     expect(v[0], "NN", {"peak_HP": 4.7947, "peak_conv": 4.9570, "min_d_2p5_10_periodic": (-0.2025, 0.01)})
-    expect(v[1], "NN", {"peak_HP": 9.250, "peak_conv": 10.127, "max_d_2p5_10_periodic": (0.443, 0.05)}, rel=APERIODIC)
+    expect(v[1], "YN", {"peak_HP": 8.704, "peak_conv": 11.031, "max_d_2p5_10_periodic": (0.443, 0.05)}, rel=APERIODIC)
     expect(v[2], "YN", {"peak_HP": 3.6402, "peak_conv": 4.9570, "min_d_2p5_10_periodic": (-0.3055, 0.01)})
     expect(v[3], "YN", {"peak_HP": 2.9885, "max_d_2p5_10_periodic": (0.387, 0.05)})
-    expect(v[3], "YN", {"peak_conv": 10.127}, rel=APERIODIC)
+    expect(v[3], "YN", {"peak_conv": 11.031}, rel=APERIODIC)
 
 
 def test_C6_3_peak_pitch_transmissibility_0_3_to_1_4_rad_per_m_not_0_2_and_1_9():
@@ -134,8 +142,8 @@ def test_C6_6_bump_4_17_HP_bounce_peaks_higher_not_identical_at_first_departs():
     lower for 0.2032 m, C6.7 (on Fig. 6.10) slightly higher; our model has them considerably
     higher."""
     v = bump(C6.C6_6)
-    expect(v[0], "NNN", {"peak_HP_0p2032": 0.07844, "peak_conv_0p2032": 0.05168, "first_peak_HP_0p3048": 0.14221, "first_peak_conv_0p3048": 0.10727, "settling_HP_0p3048": (3.288, S), "settling_conv_0p3048": (3.132, S)})
-    expect(v[1], "NNN", {"peak_HP_0p2032": 0.07184, "first_peak_HP_0p3048": 0.12116, "settling_HP_0p3048": (3.040, S)})
+    expect(v[0], "NNN", {"peak_HP_0p2032": 0.07844, "peak_conv_0p2032": 0.05168, "first_peak_HP_0p3048": 0.14221, "first_peak_conv_0p3048": 0.10727, "settling_HP_0p3048": (3.288, SETTLING), "settling_conv_0p3048": (3.132, SETTLING)})
+    expect(v[1], "NNN", {"peak_HP_0p2032": 0.07184, "first_peak_HP_0p3048": 0.12116, "settling_HP_0p3048": (3.040, SETTLING)})
 
 
 def test_C6_7_bump_4_17_HP_peak_bounce_considerably_higher_for_both_bumps_departs():
@@ -161,28 +169,28 @@ def test_C6_9_bump_4_17_pitch_conventional_settles_faster_HP_pitch_not_lower():
     0.3048 m HP +14 % / -3 % (not considerably lower), HP settling 3.70 / 3.33 s (not about 2.5 s),
     conventional 3.53 s (not beyond 4 s)."""
     v = bump(C6.C6_9)
-    expect(v[0], "NYNNN", {"HP_0.2032": 0.04764, "conv_0.2032": 0.04275, "HP_0.3048": 0.10771, "conv_0.3048": 0.09455, "settling_HP_0p2032": (5.909, S), "settling_conv_0p2032": (3.314, S), "settling_HP_0p3048": (3.704, S), "settling_conv_0p3048": (3.530, S)})
-    expect(v[1], "NYNNN", {"HP_0.2032": 0.05321, "HP_0.3048": 0.09185, "settling_HP_0p2032": (4.598, S), "settling_HP_0p3048": (3.327, S)})
+    expect(v[0], "NYNNN", {"HP_0.2032": 0.04764, "conv_0.2032": 0.04275, "HP_0.3048": 0.10771, "conv_0.3048": 0.09455, "settling_HP_0p2032": (5.909, SETTLING), "settling_conv_0p2032": (3.314, SETTLING), "settling_HP_0p3048": (3.704, SETTLING), "settling_conv_0p3048": (3.530, SETTLING)})
+    expect(v[1], "NYNNN", {"HP_0.2032": 0.05321, "HP_0.3048": 0.09185, "settling_HP_0p2032": (4.598, SETTLING), "settling_HP_0p3048": (3.327, SETTLING)})
 
 
 def test_C6_10_bump_4_17_pitch_acceleration_HP_higher_for_both_bumps():
     """C6.10: with the equilibrium sizing the 0.3048 m HP peak is significantly higher (+44 %,
-    reproduced) but it does not settle faster (6.00 vs 5.97 s: neither settles in the 6 s record);
+    reproduced) but it does not settle faster (6.00 vs 5.93 s: neither settles in the 6 s record);
     with thesis_A5 it settles faster (5.58 s, reproduced) but is only +6.7 % higher. Departs from
     C6.10's "similar for 0.2032 m" in both (+15 % / +18 %)."""
     v = bump(C6.C6_10)
-    expect(v[0], "NYN", {"HP_0.2032": 11.090, "conv_0.2032": 9.619, "HP_0.3048": 28.659, "conv_0.3048": 19.872, "settling_HP": (5.9995, S), "settling_conv": (5.969, S)})
-    expect(v[1], "NNY", {"HP_0.2032": 11.327, "HP_0.3048": 21.203, "settling_HP": (5.578, S)})
+    expect(v[0], "NYN", {"HP_0.2032": 11.090, "conv_0.2032": 9.619, "HP_0.3048": 28.659, "conv_0.3048": 19.872, "settling_HP": (6.000, SETTLING), "settling_conv": (5.934, SETTLING)})
+    expect(v[1], "NNY", {"HP_0.2032": 11.327, "HP_0.3048": 21.203, "settling_HP": (5.577, SETTLING)})
 
 
 def test_C6_11_bump_4_17_wheel_peak_times_reproduced_HP_wheel_peaks_not_lower_for_the_large_bump():
     """C6.11 reproduced for the peak times: wheel 1 at 0.60-0.67 s, wheel 5 at 1.23-1.29 s. Departs
     from C6.11 in the rest: on the 0.3048 m bump the HP wheel 1 peak is higher (+11 % / +14 %),
-    on the 0.2032 m bump thesis_A5 is only 6 % lower; 0.3048 m HP wheels settle at 5.35 / 3.61 s
+    on the 0.2032 m bump thesis_A5 is only 6 % lower; 0.3048 m HP wheels settle at 5.39 / 3.61 s
     (not about 2 s), the conventional at 2.42 s (not beyond 4 s)."""
     v = bump(C6.C6_11)
-    expect(v[0], "YYNNN", {"t1_min": (0.601, S), "t1_max": (0.673, S), "t5_min": (1.228, S), "t5_max": (1.279, S), "HP_0.3048_w1_peak": 0.24575, "conv_0.3048_w1_peak": 0.22187, "HP_0.2032_w1_peak": 0.11383, "settling_HP": (5.355, S), "settling_conv": (2.420, S)})
-    expect(v[1], "YYNNN", {"HP_0.2032_w1_peak": 0.14188, "conv_0.2032_w1_peak": 0.15131, "HP_0.3048_w1_peak": 0.25354, "settling_HP": (3.609, S)})
+    expect(v[0], "YYNNN", {"t1_min": (0.601, S), "t1_max": (0.673, S), "t5_min": (1.228, S), "t5_max": (1.279, S), "HP_0.3048_w1_peak": 0.24575, "conv_0.3048_w1_peak": 0.22187, "HP_0.2032_w1_peak": 0.11383, "settling_HP": (5.394, SETTLING), "settling_conv": (2.420, SETTLING)})
+    expect(v[1], "YYNNN", {"HP_0.2032_w1_peak": 0.14188, "conv_0.2032_w1_peak": 0.15131, "HP_0.3048_w1_peak": 0.25354, "settling_HP": (3.609, SETTLING)})
 
 
 def test_C6_12_bump_4_17_wheel_3_peaks_lower_with_HP_for_the_small_bump_and_rings_through_the_record():
@@ -192,19 +200,19 @@ def test_C6_12_bump_4_17_wheel_3_peaks_lower_with_HP_for_the_small_bump_and_ring
     does not settle fast on the 0.2032 m bump: the undamped station rings through the 6 s record
     with either suspension (5.99 / 5.70 s vs 5.98 s)."""
     v = bump(C6.C6_12)
-    expect(v[0], "NNY", {"HP_0.2032_w3": 0.16711, "conv_0.2032_w3": 0.18728, "HP_0.3048_w3": 0.2484, "conv_0.3048_w3": 0.22502, "settling_HP_0p2032": (5.985, S), "settling_HP_0p3048": (5.989, S)})
-    expect(v[1], "NNY", {"HP_0.2032_w3": 0.17477, "HP_0.3048_w3": 0.20698, "settling_HP_0p2032": (5.699, S)})
+    expect(v[0], "NNY", {"HP_0.2032_w3": 0.16711, "conv_0.2032_w3": 0.18728, "HP_0.3048_w3": 0.2484, "conv_0.3048_w3": 0.22502, "settling_HP_0p2032": (5.985, SETTLING), "settling_HP_0p3048": (5.989, SETTLING)})
+    expect(v[1], "NNY", {"HP_0.2032_w3": 0.17477, "HP_0.3048_w3": 0.20698, "settling_HP_0p2032": (5.699, SETTLING)})
 
 
 # ---- bumps at 6.94 m/s (Ch. 6.4.1) ---------------------------------------------------------------
 def test_C6_13_bump_6_94_peak_bounce_similar_with_equilibrium_sizing_HP_not_faster_on_the_large_bump():
     """C6.13 "peak bounce similar" reproduced with the equilibrium sizing (-4.3 % / +0.9 %); departs
     from C6.13 with thesis_A5 (-21 % / -18 %). "HP decays faster" departs in both: on the 0.3048 m
-    bump HP settles at 3.71 / 3.43 s against the conventional 3.03 s (on 0.2032 m it is faster,
-    5.37 / 4.95 vs 5.67 s)."""
+    bump HP settles at 3.71 / 3.43 s against the conventional 3.03 s (on 0.2032 m it is not faster
+    either, 4.91 / 5.33 vs 4.62 s; with the equilibrium sizing the two are within SETTLING)."""
     v = bump(C6.C6_13)
-    expect(v[0], "YN", {"HP_0.2032": 0.05118, "conv_0.2032": 0.05349, "HP_0.3048": 0.11707, "conv_0.3048": 0.11607, "settling_0.3048_HP": (3.706, S), "settling_0.3048_conv": (3.026, S), "settling_0.2032_HP": (5.367, S), "settling_0.2032_conv": (5.668, S)})
-    expect(v[1], "NN", {"HP_0.2032": 0.04216, "HP_0.3048": 0.09463, "settling_0.3048_HP": (3.429, S)})
+    expect(v[0], "YN", {"HP_0.2032": 0.05118, "conv_0.2032": 0.05349, "HP_0.3048": 0.11707, "conv_0.3048": 0.11607, "settling_0.3048_HP": (3.706, SETTLING), "settling_0.3048_conv": (3.026, SETTLING), "settling_0.2032_HP": (4.911, SETTLING), "settling_0.2032_conv": (4.618, SETTLING)})
+    expect(v[1], "NN", {"HP_0.2032": 0.04216, "HP_0.3048": 0.09463, "settling_0.3048_HP": (3.429, SETTLING)})
 
 
 def test_C6_14_bump_6_94_bounce_acceleration_HP_higher_for_both_bumps():
@@ -212,18 +220,18 @@ def test_C6_14_bump_6_94_bounce_acceleration_HP_higher_for_both_bumps():
     0.3048 m bump: HP +12 % / +10 % above the conventional 35.9 m/s^2, not significantly lower, and
     settling at 3.67 / 3.97 s, not about 2 s (conventional 3.18 s)."""
     v = bump(C6.C6_14)
-    expect(v[0], "YNN", {"HP_0.2032": 58.058, "conv_0.2032": 51.080, "HP_0.3048": 40.307, "conv_0.3048": 35.948, "settling_HP_0p3048": (3.668, S), "settling_conv_0p3048": (3.182, S)})
-    expect(v[1], "YNN", {"HP_0.2032": 51.540, "HP_0.3048": 39.683, "settling_HP_0p3048": (3.967, S)})
+    expect(v[0], "YNN", {"HP_0.2032": 58.058, "conv_0.2032": 51.080, "HP_0.3048": 40.307, "conv_0.3048": 35.948, "settling_HP_0p3048": (3.668, SETTLING), "settling_conv_0p3048": (3.182, SETTLING)})
+    expect(v[1], "YNN", {"HP_0.2032": 51.540, "HP_0.3048": 39.683, "settling_HP_0p3048": (3.967, SETTLING)})
 
 
 def test_C6_15_bump_6_94_pitch_first_half_cycle_close_HP_peak_lower_only_with_thesis_sizing():
     """C6.15 "HP peak pitch considerably lower" reproduced with thesis_A5 (-10.2 % / -11.8 %),
     departs from C6.15 with the equilibrium sizing (-1.6 % / -3.8 %). The first half cycle differs
     by 2.1 % / 3.3 % (equilibrium; just outside "nearly identical") and 19 % / 15 % (thesis_A5);
-    HP settles at 3.82 / 5.34 s and 3.07 / 3.33 s, not in 1.5-2 s: departs from C6.15."""
+    HP settles at 4.37 / 5.34 s and 3.07 / 3.33 s, not in 1.5-2 s: departs from C6.15."""
     v = bump(C6.C6_15)
-    expect(v[0], "NNN", {"HP_0.2032": 0.0637, "conv_0.2032": 0.06471, "HP_0.3048": 0.13205, "conv_0.3048": 0.13726, "first_diff_0p2032": (0.0207, 1e-3), "first_diff_0p3048": (0.0334, 1e-3), "settling_0p2032": (3.822, S), "settling_0p3048": (5.340, S)})
-    expect(v[1], "NNY", {"HP_0.2032": 0.0581, "HP_0.3048": 0.12102, "first_diff_0p2032": (0.1878, 2e-3), "settling_0p2032": (3.070, S), "settling_0p3048": (3.331, S)})
+    expect(v[0], "NNN", {"HP_0.2032": 0.0637, "conv_0.2032": 0.06471, "HP_0.3048": 0.13205, "conv_0.3048": 0.13726, "first_diff_0p2032": (0.0207, 1e-3), "first_diff_0p3048": (0.0334, 1e-3), "settling_0p2032": (4.370, SETTLING), "settling_0p3048": (5.340, SETTLING)})
+    expect(v[1], "NNY", {"HP_0.2032": 0.0581, "HP_0.3048": 0.12102, "first_diff_0p2032": (0.1878, 2e-3), "settling_0p2032": (3.070, SETTLING), "settling_0p3048": (3.331, SETTLING)})
 
 
 def test_C6_16_bump_6_94_pitch_acceleration_conventional_lower_for_both_bumps():
@@ -238,11 +246,11 @@ def test_C6_17_bump_6_94_HP_wheel_peaks_lower_but_settling_not_faster():
     """C6.17 reproduced for "HP lower peaks" (wheels 1 and 5, both bumps, both sizings). Departs from
     C6.17's settling times: wheels 1 and 5 of the HP vehicle ring with the almost undamped middle
     stations through the track (up to 6 s on the 0.2032 m bump), the conventional ones settle at
-    2.5-5.8 s, not 3.5 s; only thesis_A5's wheel 5 on the 0.3048 m bump settles early (1.88 s)."""
+    2.5-5.3 s, not 3.5 s; only thesis_A5's wheel 5 on the 0.3048 m bump settles early (1.88 s)."""
     v = bump(C6.C6_17)
     expect(v[0], "YNNN", {"HP_0.2032_w1_peak": 0.08271, "conv_0.2032_w1_peak": 0.15573, "HP_0.3048_w5_peak": 0.25005, "conv_0.3048_w5_peak": 0.28883,
-                          "settling_HP_w1_0.3048": (5.576, S), "settling_HP_w5_0.3048": (3.724, S), "settling_conv_w1_0.3048": (2.806, S), "settling_conv_w5_0.2032": (3.013, S)})
-    expect(v[1], "YNNN", {"HP_0.2032_w1_peak": 0.10193, "HP_0.3048_w1_peak": 0.18762, "settling_HP_w5_0.3048": (1.878, S), "settling_HP_w1_0.3048": (2.808, S)})
+                          "settling_HP_w1_0.3048": (5.576, SETTLING), "settling_HP_w5_0.3048": (3.724, SETTLING), "settling_conv_w1_0.3048": (2.806, SETTLING), "settling_conv_w5_0.2032": (4.286, SETTLING)})
+    expect(v[1], "YNNN", {"HP_0.2032_w1_peak": 0.10193, "HP_0.3048_w1_peak": 0.18762, "settling_HP_w5_0.3048": (1.878, SETTLING), "settling_HP_w1_0.3048": (2.808, SETTLING)})
 
 
 def test_C6_18_bump_6_94_wheel_3_peak_within_2_to_8_percent_not_virtually_identical():
