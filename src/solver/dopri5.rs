@@ -146,19 +146,8 @@ pub(crate) fn integrate<S: OdeSystem<N>, const N: usize>(
             return Err(SolveError::TooManySteps { t });
         }
         *budget -= 1;
-        h = h.min(h_max);
-        if h < h_min(t) {
-            return Err(match last_error {
-                Some(error) => SolveError::Domain { t, error },
-                None => super::underflow(sys, t, &y, h),
-            });
-        }
-        let rem = seg.end - t;
-        let h_prop = h;
-        // The system's kink prediction shortens the step (not the proposal).
-        let h_try = h.min(limit.max(h_min(t)));
-        let landing = h_try * 1.0001 >= rem;
-        let hs = if landing { rem } else { h_try };
+        let plan = super::plan_step(sys, t, &y, h, h_max, limit, seg.end, &mut last_error)?;
+        let (h_prop, hs, landing) = (plan.h, plan.hs, plan.landing);
         let t_new_stage = seg.stage_time(t, 1.0, hs, landing);
         // Stages 2..7; any failing evaluation rejects the step.
         let stages = (|| -> Result<(), S::Error> {

@@ -646,6 +646,46 @@ pub(crate) fn underflow<S: OdeSystem<N>, const N: usize>(
     }
 }
 
+/// The size of the next trial step of an error-controlled method, shared by Dormand–Prince and
+/// RODAS4: `h` capped by `h_max`, shortened (not the proposal) by the system's kink prediction
+/// `limit`, and stretched to land on the segment end when it nearly reaches it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StepPlan {
+    /// The controller's proposal after the h_max cap (what the next step starts from).
+    pub h: f64,
+    /// The step actually tried.
+    pub hs: f64,
+    /// The step ends exactly at the segment end.
+    pub landing: bool,
+}
+
+/// Plan the next trial step from (t, y); an error when the proposal fell below [`h_min`]
+/// (the last domain error if a rejected trial left one, else [`underflow`]).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn plan_step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+    h_max: f64,
+    limit: f64,
+    seg_end: f64,
+    last_error: &mut Option<S::Error>,
+) -> Result<StepPlan, SolveError<S::Error>> {
+    let h = h.min(h_max);
+    if h < h_min(t) {
+        return Err(match last_error.take() {
+            Some(error) => SolveError::Domain { t, error },
+            None => underflow(sys, t, y, h),
+        });
+    }
+    let rem = seg_end - t;
+    let h_try = h.min(limit.max(h_min(t)));
+    let landing = h_try * 1.0001 >= rem;
+    let hs = if landing { rem } else { h_try };
+    Ok(StepPlan { h, hs, landing })
+}
+
 /// Smallest step allowed at time `t`.
 #[inline]
 pub(crate) fn h_min(t: f64) -> f64 {

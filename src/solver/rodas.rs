@@ -164,18 +164,8 @@ where
             need_jac = false;
             limit = sys.step_limit(t, &y, &f0);
         }
-        h = h.min(h_max);
-        if h < h_min(t) {
-            return Err(match last_error {
-                Some(error) => SolveError::Domain { t, error },
-                None => super::underflow(sys, t, &y, h),
-            });
-        }
-        let rem = seg.end - t;
-        let h_prop = h;
-        let h_try = h.min(limit.max(h_min(t)));
-        let landing = h_try * 1.0001 >= rem;
-        let hs = if landing { rem } else { h_try };
+        let plan = super::plan_step(sys, t, &y, h, h_max, limit, seg.end, &mut last_error)?;
+        let (h_prop, hs, landing) = (plan.h, plan.hs, plan.landing);
 
         // E = I/(hγ) − J, LU-factorised.
         let mut e = -jac;
