@@ -93,20 +93,21 @@ impl HpStation {
         }
     }
 
-    /// The strut with its orifice area scaled by `u`.
-    #[inline]
-    fn scaled(&self, u: f64) -> Strut {
+    /// `f` applied to the strut with its orifice area scaled by `u` (the strut itself, not a
+    /// copy, at the usual u = 1).
+    #[inline(always)]
+    fn with_scaled<R>(&self, u: f64, f: impl FnOnce(&Strut) -> R) -> R {
         if u == 1.0 {
-            return self.strut;
+            return f(&self.strut);
         }
         let p = &self.strut.params;
         let orifice = Orifice::new(p.n_orifices as u32, p.c_d, u * p.a_o, p.rho, p.dp_laminar);
         let c_v = orifice.damping_coefficient(p.a_p);
-        Strut {
+        f(&Strut {
             orifice,
             c_v,
             ..self.strut
-        }
+        })
     }
 
     /// Dynamic axial force (N) at compression `s`, rate `v`, orifice factor `u`, and — for the
@@ -120,19 +121,21 @@ impl HpStation {
         x: &[f64],
         dx: &mut [f64],
     ) -> Result<f64, DomainError> {
-        let strut = self.scaled(u);
-        if self.compressible() {
-            let xs: &[f64; N_COMPRESSIBLE] = x[..N_COMPRESSIBLE]
-                .try_into()
-                .expect("four internal states");
-            let dxs: &mut [f64; N_COMPRESSIBLE] = (&mut dx[..N_COMPRESSIBLE])
-                .try_into()
-                .expect("four internal states");
-            strut.compressible_rates(s, v, 0.0, xs, dxs)?;
-            Ok(strut.compressible_force_dyn(s, v, xs[2]))
-        } else {
-            strut.incompressible_force_dyn(s, v)
-        }
+        let compressible = self.compressible();
+        self.with_scaled(u, |strut| {
+            if compressible {
+                let xs: &[f64; N_COMPRESSIBLE] = x[..N_COMPRESSIBLE]
+                    .try_into()
+                    .expect("four internal states");
+                let dxs: &mut [f64; N_COMPRESSIBLE] = (&mut dx[..N_COMPRESSIBLE])
+                    .try_into()
+                    .expect("four internal states");
+                strut.compressible_rates(s, v, 0.0, xs, dxs)?;
+                Ok(strut.compressible_force_dyn(s, v, xs[2]))
+            } else {
+                strut.incompressible_force_dyn(s, v)
+            }
+        })
     }
 
     /// Every strut output at compression `s`, rate `v`, acceleration `a` (incompressible
@@ -145,15 +148,17 @@ impl HpStation {
         u: f64,
         x: &[f64],
     ) -> Result<StrutOutputs, DomainError> {
-        let strut = self.scaled(u);
-        if self.compressible() {
-            let xs: &[f64; N_COMPRESSIBLE] = x[..N_COMPRESSIBLE]
-                .try_into()
-                .expect("four internal states");
-            strut.compressible(s, v, xs)
-        } else {
-            strut.incompressible(s, v, a, 0.0)
-        }
+        let compressible = self.compressible();
+        self.with_scaled(u, |strut| {
+            if compressible {
+                let xs: &[f64; N_COMPRESSIBLE] = x[..N_COMPRESSIBLE]
+                    .try_into()
+                    .expect("four internal states");
+                strut.compressible(s, v, xs)
+            } else {
+                strut.incompressible(s, v, a, 0.0)
+            }
+        })
     }
 
     /// Static axial rate of the gas spring γ P3φ A_p²/V3φ (N/m), for the modal analysis.

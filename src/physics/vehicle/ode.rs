@@ -51,7 +51,7 @@ pub struct VehicleOde<'a> {
 
 impl VehicleOde<'_> {
     /// Terrain under the wheels at `t`.
-    #[inline]
+    #[inline(always)]
     pub fn elevations(&self, t: f64) -> [f64; N_STATIONS] {
         self.terrain
             .elevations(t, self.drive.distance(t), &self.road)
@@ -61,7 +61,7 @@ impl VehicleOde<'_> {
 impl<const N: usize> OdeSystem<N> for VehicleOde<'_> {
     type Error = StationDomainError;
 
-    #[inline]
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) -> Result<(), StationDomainError> {
         let y_r = self.elevations(t);
         let u = self.orifice.at(t);

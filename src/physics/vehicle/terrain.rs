@@ -144,7 +144,7 @@ pub enum Terrain {
 
 impl Terrain {
     /// Elevations under the wheels at time `t` after travelling `distance`.
-    #[inline]
+    #[inline(always)]
     pub fn elevations(&self, t: f64, distance: f64, input: &RoadInput) -> [f64; N_STATIONS] {
         match self {
             Terrain::Input => input.at(t),
