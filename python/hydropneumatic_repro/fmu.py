@@ -179,12 +179,10 @@ class Instance:
         self._callbacks.logger = self._logger
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy
-
-            addLoggerProxy(ctypes.byref(self._callbacks))
-        except Exception:  # the proxy only formats variadic messages; ours are pre-formatted
-            pass
+        # Our own logger, called directly: not fmpy's native formatting proxy, which keeps ONE
+        # process-wide pointer to the Python logger last registered (every instance's messages
+        # would reach the newest instance, and a freed instance's logger would be called, crashing
+        # the process). Our FMUs send fully formatted messages (only `%%` escapes, see _log).
         self.fmu = FMU2Slave(
             guid=self.model.guid,
             unzipDirectory=self.model.unzipdir,
@@ -208,7 +206,8 @@ class Instance:
 
     def _log(self, env, instance_name, status, category, message):
         cat = category.decode("utf-8", "replace") if category else ""
-        msg = message.decode("utf-8", "replace") if message else ""
+        # The message is a printf format without conversions: `%` arrives escaped as `%%`.
+        msg = message.decode("utf-8", "replace").replace("%%", "%") if message else ""
         self.messages.append(f"[{STATUS[status] if 0 <= status < 6 else status}] {cat}: {msg}")
 
     def warnings(self) -> list[str]:

@@ -4,11 +4,6 @@ and steps them as the master of a coupled system; fmpy only drives the container
 
 The rig couples the two strut FMUs as a user would: the isolator's relative motion
 (``strut.s``, ``strut.v``) drives the force-element FMU ``HydropneumaticStrut``.
-
-The container is simulated in a child process: after the container's runtime has run inside a
-Python process, a later fmpy-driven isolator sweep in that same pytest process crashed inside
-fmpy's logger trampoline (root cause not established; the container and our library each pass alone), and a
-test must not take the rest of the suite down with it.
 """
 
 import pathlib
@@ -17,6 +12,7 @@ import subprocess
 import sys
 
 import numpy as np
+from fmpy import simulate_fmu
 
 STEP = 1e-3
 STOP = 5.0
@@ -54,23 +50,13 @@ def build_rig(tmp_path, isolator_fmu, strut_fmu) -> pathlib.Path:
 
 def test_coupled_strut_and_isolator_under_the_container_master(tmp_path, isolator_fmu, strut_fmu):
     rig = build_rig(tmp_path, isolator_fmu, strut_fmu)
-    out = tmp_path / "rig.npz"
-    child = subprocess.run(
-        [sys.executable, "-c",
-         "import sys, numpy as np; from fmpy import simulate_fmu; "
-         f"r = simulate_fmu({str(rig)!r}, stop_time={STOP}, output_interval={STEP}, "
-         "output=['F_isolator', 'F_strut', 'z_p']); "
-         f"a = simulate_fmu({str(isolator_fmu)!r}, stop_time={STOP}, output_interval={STEP}, output=['z_p']); "
-         f"np.savez({str(out)!r}, z_alone=a['z_p'], **{{n: r[n] for n in r.dtype.names}})"],
-        capture_output=True, text=True,
-    )
-    assert child.returncode == 0, child.stdout + child.stderr
-    r = np.load(out)
+    r = simulate_fmu(str(rig), stop_time=STOP, output_interval=STEP,
+                     output=["F_isolator", "F_strut", "z_p"])
     assert r["time"][-1] == np.float64(STOP)
     assert np.all(np.isfinite(r["F_isolator"])) and np.all(np.isfinite(r["F_strut"]))
 
     # The isolator inside the container is the same computation as the isolator alone.
-    alone = r["z_alone"]
+    alone = simulate_fmu(str(isolator_fmu), stop_time=STOP, output_interval=STEP, output=["z_p"])["z_p"]
     n = min(len(alone), len(r["z_p"]))
     assert n > STOP / STEP
     assert np.max(np.abs(r["z_p"][:n] - alone[:n])) < 1e-9

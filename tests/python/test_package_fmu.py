@@ -96,3 +96,57 @@ def test_cache_key_names_the_fmu_guid_and_binary(iso_path, tmp_path):
     k1 = c.key(isolator._harmonic_task, m.cache_key(), {"f": 1.0})
     k2 = c.key(isolator._harmonic_task, m.guid + ":0000", {"f": 1.0})
     assert k1 != k2
+
+
+LOGGER_ISOLATION = r"""
+import gc, sys
+sys.path.insert(0, {python!r})
+from fmpy import simulate_fmu
+from hydropneumatic_repro import fmu as F
+from hydropneumatic_repro.fmu import SimulationError
+
+def provoke(inst):
+    inst.start()
+    try:
+        inst.set({{"strut.A_p": float("nan")}})
+    except SimulationError:
+        return
+    raise AssertionError("a NaN parameter was accepted")
+
+a = F.Instance({path!r}, name="a")
+b = F.Instance({path!r}, name="b")
+provoke(a)
+assert any("strut.A_p" in m for m in a.messages), a.messages
+assert not any("strut.A_p" in m for m in b.messages), ("routed to the other instance", b.messages)
+# A freed instance's logger must never be called again: b's logger is the last one created.
+b.free()
+del b
+gc.collect()
+provoke(a)
+assert any("strut.A_p" in m for m in a.messages), a.messages
+# fmpy's own default logger keeps working after our instances have come and gone.
+del a
+gc.collect()
+r = simulate_fmu({path!r}, stop_time=0.5, output_interval=1e-3, output=["z_p"])
+assert len(r) == 501
+print("ok")
+"""
+
+
+def test_each_instance_gets_its_own_messages_and_a_freed_one_is_never_called(iso_path):
+    # In a child process: the failure this guards against is a segfault of the whole process
+    # (a dangling logger pointer), which must fail this test, not end the suite.
+    import subprocess
+
+    python = str(pathlib.Path(__file__).resolve().parents[2] / "python")
+    script = LOGGER_ISOLATION.format(python=python, path=str(iso_path))
+    child = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert child.returncode == 0 and child.stdout.strip() == "ok", child.stdout + child.stderr
+
+
+def test_escaped_percent_signs_arrive_as_written(iso_path):
+    inst = F.Instance(iso_path)
+    inst._log(None, b"repro", 1, b"logStatusWarning", b"gas volume below 5%% of static")
+    last = inst.messages[-1]
+    inst.free()
+    assert last == "[Warning] logStatusWarning: gas volume below 5% of static"
