@@ -287,18 +287,31 @@ impl Vehicle {
                     let s = k.delta.eval(yh, ph, ywi);
                     let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
                     let n = hp.n_states();
-                    let fa = hp
-                        .force_dyn(s, v, u[i], &y[*off..*off + n], &mut dy[*off..*off + n])
-                        .map_err(|error| StationDomainError { station: i, error })?;
-                    if let Some(st) = states.as_deref_mut() {
-                        let out = &mut st[i];
-                        out.theta = k.theta.eval(yh, ph, ywi);
-                        out.rho = k.rho.eval(yh, ph, ywi);
-                        out.s = s;
-                        out.v = v;
-                        out.torque = 0.0;
+                    let domain = |error| StationDomainError { station: i, error };
+                    let (x, dx) = (&y[*off..*off + n], &mut dy[*off..*off + n]);
+                    match states.as_deref_mut() {
+                        None => (0.0, hp.force_dyn(s, v, u[i], x, dx).map_err(domain)?),
+                        Some(st) => {
+                            let out = &mut st[i];
+                            out.theta = k.theta.eval(yh, ph, ywi);
+                            out.rho = k.rho.eval(yh, ph, ywi);
+                            out.s = s;
+                            out.v = v;
+                            out.torque = 0.0;
+                            out.strut = None;
+                            if n == 0 && hp.axial_inertia() == 0.0 {
+                                // Incompressible without floating-piston inertia: the outputs do
+                                // not depend on the acceleration, so they give the force too
+                                // (one gas-law evaluation per station instead of two).
+                                let o = hp.outputs(s, v, 0.0, u[i], x).map_err(domain)?;
+                                out.force = o.f;
+                                out.strut = Some(o);
+                                (0.0, o.f_dyn)
+                            } else {
+                                (0.0, hp.force_dyn(s, v, u[i], x, dx).map_err(domain)?)
+                            }
+                        }
                     }
-                    (0.0, fa)
                 }
             };
             // Q = −T ∂ρ/∂q − F ∂δ/∂q (A.17; N13 virtual work along the shock axis).
@@ -396,6 +409,9 @@ impl Vehicle {
         for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
             if let StationModel::Hydropneumatic(hp, off) = model {
                 let out = &mut st[i];
+                if out.strut.is_some() {
+                    continue; // evaluated with the forces
+                }
                 let a = k.delta.eval(acc[YH], acc[PHI], acc[yw(i)]);
                 let o = hp
                     .outputs(out.s, out.v, a, u[i], &y[*off..*off + hp.n_states()])
