@@ -1,7 +1,10 @@
 //! TrackedVehicle throughput: the 5 s run over the 0.3048 m bump at 6.94 m/s (Ch. 6.4.1),
 //! tolerance 1e-6, incompressible struts, 1 ms communication step, through the model contract
 //! (what `fmi2DoStep` calls), for each station configuration. Reports simulated seconds per
-//! wall second (target ≥ 5,000× real time on one core).
+//! wall second (target ≥ 5,000× real time on one core). Each configuration also runs with a
+//! 100 ms communication step, which leaves the integration's own cost (the integrator steps
+//! past communication points and the outputs are evaluated 50 times instead of 5,000): the
+//! difference is what the 1 ms communication step costs.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -13,6 +16,8 @@ use hydropneumatic::solver::Stats;
 
 const T_END: f64 = 5.0;
 const H: f64 = 1e-3;
+/// Communication step of the integration-only figure.
+const H_COARSE: f64 = 0.1;
 
 fn configured(kinds: [i32; 5]) -> Values {
     let mut v = Values::from_start(&gen::INFO);
@@ -35,15 +40,20 @@ fn configured(kinds: [i32; 5]) -> Values {
 /// One 5 s run; returns the final hull bounce so that the work cannot be optimised away, and
 /// the integrator's counters.
 fn run(values: &Values) -> (f64, Stats) {
+    run_with(values, H)
+}
+
+/// [`run`] with communication step `h`.
+fn run_with(values: &Values, h: f64) -> (f64, Stats) {
     let exp = Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: Some(T_END) };
     let mut m = Vehicle::initialize(values, &exp, &mut NoLog).expect("valid configuration");
     let ders = vec![0.0; values.reals.len()];
     let mut out = values.clone();
-    let n = (T_END / H).round() as usize;
+    let n = (T_END / h).round() as usize;
     for k in 0..n {
-        let t = k as f64 * H;
+        let t = k as f64 * h;
         let inputs = InputSignal { t_c: t, reals: &values.reals, ders: &ders };
-        m.do_step(t, H, values, &inputs, &mut NoLog).expect("step");
+        m.do_step(t, h, values, &inputs, &mut NoLog).expect("step");
         m.outputs(&mut out);
     }
     (out.reals[gen::real::Y_H], m.solver_stats())
@@ -83,6 +93,19 @@ fn bench(c: &mut Criterion) {
             stats.rejected,
             stats.rhs_evals,
             stats.interpolated_calls
+        );
+        let mut coarse = f64::INFINITY;
+        for _ in 0..reps {
+            let start = Instant::now();
+            black_box(run_with(&values, H_COARSE));
+            coarse = coarse.min(start.elapsed().as_secs_f64());
+        }
+        println!(
+            "{name}: integration alone (100 ms communication step) {:.0} simulated s per wall s \
+             ({:.3} ms per run): the 1 ms communication step costs {:.0} ns each",
+            T_END / coarse,
+            coarse * 1e3,
+            (best - coarse) / (T_END / H - T_END / H_COARSE) * 1e9
         );
     }
     group.finish();
