@@ -45,6 +45,13 @@ fn run(values: &Values) -> (f64, Stats) {
 
 /// [`run`] with communication step `h`.
 fn run_with(values: &Values, h: f64) -> (f64, Stats) {
+    run_driven(values, h, None)
+}
+
+/// [`run_with`], with the forward speed set anew at every communication step from `speed(t)`
+/// when given (a driveline FMU's output, no input derivatives).
+fn run_driven(values: &Values, h: f64, speed: Option<fn(f64) -> f64>) -> (f64, Stats) {
+    let mut driven = values.clone();
     let exp = Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: Some(T_END) };
     let mut m = Vehicle::initialize(values, &exp, &mut NoLog).expect("valid configuration");
     let ders = vec![0.0; values.reals.len()];
@@ -52,8 +59,11 @@ fn run_with(values: &Values, h: f64) -> (f64, Stats) {
     let n = (T_END / h).round() as usize;
     for k in 0..n {
         let t = k as f64 * h;
-        let inputs = InputSignal { t_c: t, reals: &values.reals, ders: &ders };
-        m.do_step(t, h, values, &inputs, &mut NoLog).expect("step");
+        if let Some(speed) = speed {
+            driven.reals[gen::real::V_X] = speed(t);
+        }
+        let inputs = InputSignal { t_c: t, reals: &driven.reals, ders: &ders };
+        m.do_step(t, h, &driven, &inputs, &mut NoLog).expect("step");
         m.outputs(&mut out);
     }
     (out.reals[gen::real::Y_H], m.solver_stats())
@@ -106,6 +116,16 @@ fn bench(c: &mut Criterion) {
             T_END / coarse,
             coarse * 1e3,
             (best - coarse) / (T_END / H - T_END / H_COARSE) * 1e9
+        );
+        let mut driven = f64::INFINITY;
+        for _ in 0..reps {
+            let start = Instant::now();
+            black_box(run_driven(&values, H, Some(|t| 6.94 + 0.2 * (3.0 * t).sin())));
+            driven = driven.min(start.elapsed().as_secs_f64());
+        }
+        println!(
+            "{name}: speed set anew every step (a driveline, 6.94 + 0.2 sin 3t m/s) {:.0} simulated s per wall s",
+            T_END / driven
         );
     }
     group.finish();

@@ -494,19 +494,30 @@ impl Model for Vehicle {
                 return Err(ModelError::error(format!("y_R[{}] = {} m (derivative {}) is not finite", i + 1, road.y[i], road.dy[i])));
             }
         }
-        // The same system as in the last step: the inputs are the exact continuation of the
-        // last step's (the speed, and the orifice factors and terrain inputs where they are
-        // used, at their extrapolated values with the same derivatives; the bump and the
-        // harmonic terrain are internal). Then the integration continues from its front and its
-        // last step may run up to h_max past the step's end, so the breakpoints and the orifice
-        // factors' positivity are taken over that horizon.
+        // The same system as in the last step: the inputs that enter the right-hand side are the
+        // exact continuation of the last step's (the orifice factors and terrain inputs where
+        // they are used, at their extrapolated values with the same derivatives; the bump and the
+        // harmonic terrain are internal). The forward speed enters only through the bump's
+        // position under the wheels: on flat ground — the bump out of reach under the old and the
+        // new speed alike, or a harmonic or input terrain — a driveline may change v_x at every
+        // step without restarting the integration. Then the integration continues from its front
+        // and its last step may run up to h_max past the step's end, so the breakpoints and the
+        // orifice factors' positivity are taken over that horizon.
         let hp = |i: usize| matches!(self.phys.stations[i], StationModel::Hydropneumatic(..));
         let (u_prev, y_prev) = (self.orifice.at(t), self.road.at(t));
-        let mut continues = v_c == self.v_x
-            && a_c == self.a_x
+        let horizon = h + self.settings.h_max;
+        let (first, last) = (self.bump_events[0], self.bump_events[3 * N_STATIONS - 1]);
+        // How far the vehicle may travel within `reach` of t at the new and at the old speed.
+        let span = |reach: f64| {
+            reach * (v_c.abs().max(self.v_x.abs()) + 0.5 * a_c.abs().max(self.a_x.abs()) * reach)
+        };
+        let bump_near = |reach: f64| {
+            matches!(self.terrain, Terrain::Bump(_)) && first <= self.x + span(reach) && last >= self.x - span(reach)
+        };
+        let same_speed = v_c == self.v_x && a_c == self.a_x;
+        let mut continues = (same_speed || !bump_near(horizon))
             && (0..N_STATIONS).all(|i| !hp(i) || (orifice.u[i] == u_prev[i] && orifice.du[i] == self.orifice.du[i]))
             && (self.terrain != Terrain::Input || (road.y == y_prev && road.dy == self.road.dy));
-        let horizon = h + self.settings.h_max;
         if continues {
             let u_far = orifice.at(t + horizon);
             continues = (0..N_STATIONS).all(|i| !hp(i) || u_far[i] > 0.0);
@@ -516,13 +527,10 @@ impl Model for Vehicle {
         // Distance events (bump entry, centre, exit of every wheel) as time breakpoints (N18),
         // unless the bump is out of reach of this step (behind the vehicle, or far ahead).
         let reach = if continues { horizon } else { h };
-        let span = reach * (v_c.abs() + 0.5 * a_c.abs() * reach);
-        let (first, last) = (self.bump_events[0], self.bump_events[3 * N_STATIONS - 1]);
-        let breaks = match &self.terrain {
-            Terrain::Bump(_) if first <= self.x + span && last >= self.x - span => {
-                drive.crossing_times(reach, &self.bump_events)
-            }
-            _ => Crossings::default(),
+        let breaks = if bump_near(reach) {
+            drive.crossing_times(reach, &self.bump_events)
+        } else {
+            Crossings::default()
         };
         let t_end = t + h;
         let x_end = drive.distance(t_end);
@@ -910,6 +918,88 @@ mod tests {
             }
         }
         traj
+    }
+
+    /// A run whose forward speed is set anew at every communication step, as a driveline FMU
+    /// would (no input derivatives): outputs every 10 ms and the solver's counters.
+    fn driven_run(v: &Values, speed: impl Fn(f64) -> f64, t_end: f64) -> (Vec<Vec<f64>>, Stats) {
+        let h = 1e-3;
+        let mut v = v.clone();
+        let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
+        let ders = vec![0.0; v.reals.len()];
+        let mut out = v.clone();
+        let mut traj = Vec::new();
+        for k in 0..(t_end / h).round() as usize {
+            let t = k as f64 * h;
+            v.reals[real::V_X] = speed(t);
+            let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+            m.do_step(t, h, &v, &inputs, &mut NoLog).unwrap();
+            if (k + 1) % 10 == 0 {
+                m.outputs(&mut out);
+                traj.push(out.reals.clone());
+            }
+        }
+        (traj, m.solver_stats())
+    }
+
+    #[test]
+    fn a_driveline_speed_does_not_restart_the_integration_where_it_cannot_matter() {
+        // Harmonic terrain (time-based, the same at every wheel): the speed changes only the
+        // distance travelled, so the motion is bit for bit that of a constant speed, and the
+        // integration continues across the communication points.
+        let mut v = values();
+        v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::HARMONIC;
+        v.reals[real::TERRAIN_Y] = 0.02;
+        v.reals[real::TERRAIN_F] = 2.0;
+        let (steady, s0) = driven_run(&v, |_| 4.17, 2.0);
+        let (driven, s1) = driven_run(&v, |t| 4.17 + 2.0 * t + 0.3 * (7.0 * t).sin(), 2.0);
+        for (a, b) in steady.iter().zip(&driven) {
+            for var in gen::INFO.variables.iter().filter(|var| var.ty == crate::model::VarType::Real) {
+                if var.name != "x" && var.name != "v_x" {
+                    assert_eq!(a[var.slot].to_bits(), b[var.slot].to_bits(), "{}", var.name);
+                }
+            }
+        }
+        assert!(driven.last().unwrap()[real::X] > steady.last().unwrap()[real::X] + 3.0);
+        assert_eq!(s0, s1);
+        assert!(s1.interpolated_calls > 1000, "{s1:?}");
+        // Over the bump the speed moves the bump under the wheels: the integration restarts at
+        // every communication point while the bump is within reach, and continues once it is
+        // behind the vehicle. Same motion as the speed given with its exact derivative
+        // (fmi2SetRealInputDerivatives), to the tolerance.
+        let mut v = values();
+        v.reals[real::TERRAIN_X_O] = 1.0;
+        let (driven, s) = driven_run(&v, |t| 4.17 + 0.5 * t, 3.0);
+        let (ramp, _) = {
+            let h = 1e-3;
+            let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
+            let mut ders = vec![0.0; v.reals.len()];
+            ders[real::V_X] = 0.5;
+            let mut vv = v.clone();
+            let mut out = v.clone();
+            let mut traj = Vec::new();
+            for k in 0..3000 {
+                let t = k as f64 * h;
+                vv.reals[real::V_X] = 4.17 + 0.5 * t;
+                let inputs = InputSignal { t_c: t, reals: &vv.reals, ders: &ders };
+                m.do_step(t, h, &vv, &inputs, &mut NoLog).unwrap();
+                if (k + 1) % 10 == 0 {
+                    m.outputs(&mut out);
+                    traj.push(out.reals.clone());
+                }
+            }
+            (traj, m.solver_stats())
+        };
+        let peak = ramp.iter().map(|r| r[real::WHEEL_1_Y].abs()).fold(0.0, f64::max);
+        assert!(peak > 0.1, "wheel 1 peak {peak}");
+        // The held speed lags the ramp by up to one communication step (≤ 0.5 mm of travel).
+        let worst = driven
+            .iter()
+            .zip(&ramp)
+            .map(|(a, b)| (a[real::WHEEL_1_Y] - b[real::WHEEL_1_Y]).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 0.02 * peak, "{worst} of {peak}");
+        assert!(s.interpolated_calls > 500, "{s:?}");
     }
 
     #[test]
