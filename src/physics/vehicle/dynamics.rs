@@ -257,10 +257,8 @@ impl Vehicle {
         let mut qd = [0.0; N_DOF];
         q.copy_from_slice(&y[..N_DOF]);
         qd.copy_from_slice(&y[N_DOF..N_MECH]);
-        // Hull and wheel components accumulate in locals (not in one array written element by
-        // element and then read as vectors, which stalls store forwarding).
-        let (mut f_h, mut f_phi, mut f_w) = (0.0, 0.0, [0.0; N_STATIONS]);
-        self.track.add_forces_split(&q, y_r, &mut f_h, &mut f_phi, &mut f_w);
+        let mut f = [0.0; N_DOF];
+        self.track.add_forces(&q, y_r, &mut f);
         for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
             let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
             let (torque, axial) = match model {
@@ -315,14 +313,10 @@ impl Vehicle {
                 }
             };
             // Q = −T ∂ρ/∂q − F ∂δ/∂q (A.17; N13 virtual work along the shock axis).
-            f_h -= torque * k.rho.c_yh + axial * k.delta.c_yh;
-            f_phi -= torque * k.rho.c_phi + axial * k.delta.c_phi;
-            f_w[i] -= torque * k.rho.c_yw + axial * k.delta.c_yw;
+            f[YH] -= torque * k.rho.c_yh + axial * k.delta.c_yh;
+            f[PHI] -= torque * k.rho.c_phi + axial * k.delta.c_phi;
+            f[yw(i)] -= torque * k.rho.c_yw + axial * k.delta.c_yw;
         }
-        let mut f = [0.0; N_DOF];
-        f[YH] = f_h;
-        f[PHI] = f_phi;
-        f[yw(0)..].copy_from_slice(&f_w);
         Ok(f)
     }
 

@@ -81,44 +81,24 @@ impl Track {
     /// Add the generalized forces −∂U_track/∂q (A.17) for terrain elevations `y_r` (m).
     #[inline]
     pub fn add_forces(&self, q: &[f64; N_DOF], y_r: &[f64; N_STATIONS], f: &mut [f64; N_DOF]) {
-        let mut f_w = [0.0; N_STATIONS];
-        f_w.copy_from_slice(&f[yw(0)..]);
-        let (mut f_h, mut f_phi) = (f[YH], f[PHI]);
-        self.add_forces_split(q, y_r, &mut f_h, &mut f_phi, &mut f_w);
-        f[YH] = f_h;
-        f[PHI] = f_phi;
-        f[yw(0)..].copy_from_slice(&f_w);
-    }
-
-    /// [`Track::add_forces`] into separate hull (`f_h`, `f_phi`) and wheel (`f_w`) components:
-    /// the right-hand side keeps them in registers.
-    #[inline(always)]
-    pub fn add_forces_split(
-        &self,
-        q: &[f64; N_DOF],
-        y_r: &[f64; N_STATIONS],
-        f_h: &mut f64,
-        f_phi: &mut f64,
-        f_w: &mut [f64; N_STATIONS],
-    ) {
         for i in 0..N_STATIONS {
-            f_w[i] -= self.k_peff * (q[yw(i)] - y_r[i]);
+            f[yw(i)] -= self.k_peff * (q[yw(i)] - y_r[i]);
         }
         // Sprocket → wheel 1: stretch e_s = y_w1 − y_s, y_s = y_h + L_sp φ (A.18).
         let e_s = q[yw(0)] - q[YH] - self.l_sp * q[PHI];
-        f_w[0] -= self.mu_s * e_s;
-        *f_h += self.mu_s * e_s;
-        *f_phi += self.mu_s * self.l_sp * e_s;
+        f[yw(0)] -= self.mu_s * e_s;
+        f[YH] += self.mu_s * e_s;
+        f[PHI] += self.mu_s * self.l_sp * e_s;
         for i in 0..N_STATIONS - 1 {
             let e = q[yw(i + 1)] - q[yw(i)];
-            f_w[i + 1] -= self.mu_w * e;
-            f_w[i] += self.mu_w * e;
+            f[yw(i + 1)] -= self.mu_w * e;
+            f[yw(i)] += self.mu_w * e;
         }
         // Wheel 5 → idler: e_id = y_ID − y_w5, y_ID = y_h − L_ID φ (A.18).
         let e_id = q[YH] - self.l_id * q[PHI] - q[yw(N_STATIONS - 1)];
-        *f_h -= self.mu_id * e_id;
-        *f_phi += self.mu_id * self.l_id * e_id;
-        f_w[N_STATIONS - 1] += self.mu_id * e_id;
+        f[YH] -= self.mu_id * e_id;
+        f[PHI] += self.mu_id * self.l_id * e_id;
+        f[yw(N_STATIONS - 1)] += self.mu_id * e_id;
     }
 
     /// Potential energy of the tires/pads and the track springs (A.17), J.
