@@ -921,12 +921,14 @@ mod tests {
     }
 
     /// A run whose forward speed is set anew at every communication step, as a driveline FMU
-    /// would (no input derivatives): outputs every 10 ms and the solver's counters.
-    fn driven_run(v: &Values, speed: impl Fn(f64) -> f64, t_end: f64) -> (Vec<Vec<f64>>, Stats) {
+    /// would, with the derivative `dv_x` passed as the input derivative (0: none, the speed
+    /// held over the step): outputs every 10 ms and the solver's counters.
+    fn driven_run(v: &Values, speed: impl Fn(f64) -> f64, dv_x: f64, t_end: f64) -> (Vec<Vec<f64>>, Stats) {
         let h = 1e-3;
         let mut v = v.clone();
         let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
-        let ders = vec![0.0; v.reals.len()];
+        let mut ders = vec![0.0; v.reals.len()];
+        ders[real::V_X] = dv_x;
         let mut out = v.clone();
         let mut traj = Vec::new();
         for k in 0..(t_end / h).round() as usize {
@@ -951,8 +953,8 @@ mod tests {
         v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::HARMONIC;
         v.reals[real::TERRAIN_Y] = 0.02;
         v.reals[real::TERRAIN_F] = 2.0;
-        let (steady, s0) = driven_run(&v, |_| 4.17, 2.0);
-        let (driven, s1) = driven_run(&v, |t| 4.17 + 2.0 * t + 0.3 * (7.0 * t).sin(), 2.0);
+        let (steady, s0) = driven_run(&v, |_| 4.17, 0.0, 2.0);
+        let (driven, s1) = driven_run(&v, |t| 4.17 + 2.0 * t + 0.3 * (7.0 * t).sin(), 0.0, 2.0);
         for (a, b) in steady.iter().zip(&driven) {
             for var in gen::INFO.variables.iter().filter(|var| var.ty == crate::model::VarType::Real) {
                 if var.name != "x" && var.name != "v_x" {
@@ -969,27 +971,8 @@ mod tests {
         // (fmi2SetRealInputDerivatives), to the tolerance.
         let mut v = values();
         v.reals[real::TERRAIN_X_O] = 1.0;
-        let (driven, s) = driven_run(&v, |t| 4.17 + 0.5 * t, 3.0);
-        let (ramp, _) = {
-            let h = 1e-3;
-            let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
-            let mut ders = vec![0.0; v.reals.len()];
-            ders[real::V_X] = 0.5;
-            let mut vv = v.clone();
-            let mut out = v.clone();
-            let mut traj = Vec::new();
-            for k in 0..3000 {
-                let t = k as f64 * h;
-                vv.reals[real::V_X] = 4.17 + 0.5 * t;
-                let inputs = InputSignal { t_c: t, reals: &vv.reals, ders: &ders };
-                m.do_step(t, h, &vv, &inputs, &mut NoLog).unwrap();
-                if (k + 1) % 10 == 0 {
-                    m.outputs(&mut out);
-                    traj.push(out.reals.clone());
-                }
-            }
-            (traj, m.solver_stats())
-        };
+        let (driven, s) = driven_run(&v, |t| 4.17 + 0.5 * t, 0.0, 3.0);
+        let (ramp, _) = driven_run(&v, |t| 4.17 + 0.5 * t, 0.5, 3.0);
         let peak = ramp.iter().map(|r| r[real::WHEEL_1_Y].abs()).fold(0.0, f64::max);
         assert!(peak > 0.1, "wheel 1 peak {peak}");
         // The held speed lags the ramp by up to one communication step (≤ 0.5 mm of travel).
