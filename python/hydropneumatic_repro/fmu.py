@@ -294,10 +294,11 @@ class Instance:
         return t0 + h * np.arange(n + 1), Y
 
     def free(self) -> None:
-        try:
-            self.fmu.terminate()
-        except Exception:
-            pass
+        if not self._fresh:  # never started: nothing to terminate (the FMU would log an error)
+            try:
+                self.fmu.terminate()
+            except Exception:
+                pass
         self.fmu.freeInstance()
 
 

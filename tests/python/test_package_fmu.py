@@ -147,6 +147,5 @@ def test_each_instance_gets_its_own_messages_and_a_freed_one_is_never_called(iso
 def test_escaped_percent_signs_arrive_as_written(iso_path):
     inst = F.Instance(iso_path)
     inst._log(None, b"repro", 1, b"logStatusWarning", b"gas volume below 5%% of static")
-    last = inst.messages[-1]
     inst.free()
-    assert last == "[Warning] logStatusWarning: gas volume below 5% of static"
+    assert inst.messages == ["[Warning] logStatusWarning: gas volume below 5% of static"]
