@@ -69,6 +69,22 @@ fn run_driven(values: &Values, h: f64, speed: Option<fn(f64) -> f64>) -> (f64, S
     (out.reals[gen::real::Y_H], m.solver_stats())
 }
 
+/// Timed repetitions of each figure.
+const REPS: usize = 20;
+
+/// Best and mean wall time (s) of [`REPS`] runs of `f`, and the counters of the last one.
+fn timed(f: impl Fn() -> (f64, Stats)) -> (f64, f64, Stats) {
+    let (mut best, mut total, mut stats) = (f64::INFINITY, 0.0, Stats::default());
+    for _ in 0..REPS {
+        let start = Instant::now();
+        stats = black_box(f()).1;
+        let wall = start.elapsed().as_secs_f64();
+        best = best.min(wall);
+        total += wall;
+    }
+    (best, total / REPS as f64, stats)
+}
+
 fn bench(c: &mut Criterion) {
     let configs: [(&str, [i32; 5]); 4] = [
         ("conventional_21112", [2, 1, 1, 1, 2]),
@@ -83,18 +99,9 @@ fn bench(c: &mut Criterion) {
         group.bench_function(name, |b| b.iter(|| black_box(run(black_box(&values)))));
         // The headline figure, from timed runs after criterion's own measurement: the best one
         // (the machine is shared) and the mean.
-        let reps = 20;
-        let (mut best, mut total, mut stats) = (f64::INFINITY, 0.0, Stats::default());
-        for _ in 0..reps {
-            let start = Instant::now();
-            stats = black_box(run(&values)).1;
-            let wall = start.elapsed().as_secs_f64();
-            best = best.min(wall);
-            total += wall;
-        }
-        let mean = total / reps as f64;
+        let (best, mean, stats) = timed(|| run(&values));
         println!(
-            "{name}: {:.0} simulated s per wall s (best of {reps}: {:.3} ms per 5 s run; mean {:.0}x); \
+            "{name}: {:.0} simulated s per wall s (best of {REPS}: {:.3} ms per 5 s run; mean {:.0}x); \
              {} steps, {} rejected, {} right-hand sides, {} of 5000 steps interpolated",
             T_END / best,
             best * 1e3,
@@ -104,12 +111,7 @@ fn bench(c: &mut Criterion) {
             stats.rhs_evals,
             stats.interpolated_calls
         );
-        let mut coarse = f64::INFINITY;
-        for _ in 0..reps {
-            let start = Instant::now();
-            black_box(run_with(&values, H_COARSE));
-            coarse = coarse.min(start.elapsed().as_secs_f64());
-        }
+        let (coarse, _, _) = timed(|| run_with(&values, H_COARSE));
         println!(
             "{name}: integration alone (100 ms communication step) {:.0} simulated s per wall s \
              ({:.3} ms per run): the 1 ms communication step costs {:.0} ns each",
@@ -117,12 +119,7 @@ fn bench(c: &mut Criterion) {
             coarse * 1e3,
             (best - coarse) / (T_END / H - T_END / H_COARSE) * 1e9
         );
-        let mut driven = f64::INFINITY;
-        for _ in 0..reps {
-            let start = Instant::now();
-            black_box(run_driven(&values, H, Some(|t| 6.94 + 0.2 * (3.0 * t).sin())));
-            driven = driven.min(start.elapsed().as_secs_f64());
-        }
+        let (driven, _, _) = timed(|| run_driven(&values, H, Some(|t| 6.94 + 0.2 * (3.0 * t).sin())));
         println!(
             "{name}: speed set anew every step (a driveline, 6.94 + 0.2 sin 3t m/s) {:.0} simulated s per wall s",
             T_END / driven

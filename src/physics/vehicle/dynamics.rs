@@ -242,8 +242,9 @@ impl Vehicle {
     }
 
     /// Generalized forces Q and, for compressible struts, their internal rates into `dy`;
-    /// with `states`, also the stations' kinematic and force states (all but the strut
-    /// outputs, which need the accelerations).
+    /// with `states`, also the stations' kinematic and force states, and the strut outputs
+    /// where they do not depend on the accelerations (an incompressible strut without
+    /// floating-piston inertia); the others are left `None` for [`Vehicle::evaluate_into`].
     #[inline(always)]
     fn forces(
         &self,
