@@ -57,6 +57,12 @@
         <Item name="rk4" value="2" description="Fixed-step classical Runge-Kutta of order 4 with step solver.h_rk4 (the thesis's method)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="InputExtrapolation" description="How the inputs s, v, a move over a communication step">
+      <Enumeration>
+        <Item name="hold" value="1" description="FMI's default: each input held over the step, or moved along the derivative the host sets (fmi2SetRealInputDerivatives)"/>
+        <Item name="kinematic" value="2" description="s moved along v and v along a over the step (ds/dt = v, dv/dt = a, as the inputs are defined); a held or moved along its host-set derivative; host-set derivatives of s and v are ignored"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
 
   <LogCategories>
@@ -265,6 +271,11 @@
     <ScalarVariable name="F_static" valueReference="301" causality="parameter" variability="fixed"
       description="Static load carried by the strut at s = 0, sets the static gas state (eqs. 2.1-2.10 with M g = F_static)">
       <Real unit="N" displayUnit="kN" start="4905" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_extrapolation" valueReference="302" causality="parameter" variability="fixed"
+      description="How s, v, a move over a communication step: hold (FMI's default) or kinematic (s along v, v along a: a held-input master then sees a first-order motion and no step's delay in strut.F; see docs/cosimulation.md); codes: hold = 1, kinematic = 2">
+      <Integer start="1" min="1" max="2"/>
+      <Annotations><Tool name="hydropneumatic"><Items enumeration="InputExtrapolation"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="s" valueReference="401" causality="input" variability="continuous"
       description="Strut compression from the static length, positive when the strut shortens (z_o - z_p of the isolator); range [-1, 1] m, ten times the thesis stop travels d_1 = d_2 = 0.1 m">

@@ -50,6 +50,12 @@
         <Item name="harmonic" value="4" description="z_o = Z sin(2 pi f (t - t_0)) from rest"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="ForceExtrapolation" description="How the strut force input F moves over a communication step">
+      <Enumeration>
+        <Item name="hold" value="1" description="FMI's default: F held over the step, or moved along the derivative the host sets (fmi2SetRealInputDerivatives)"/>
+        <Item name="linear" value="2" description="F moved along the slope between the last two communication points, (F(t_n) - F(t_n-1))/(t_n - t_n-1); held over the first step; a host-set derivative is ignored"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
 
   <LogCategories>
@@ -91,6 +97,11 @@
     <ScalarVariable name="excitation.t_0" valueReference="308" causality="parameter" variability="fixed"
       description="t_0: time at which the base excitation starts; the base is at rest before">
       <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_extrapolation" valueReference="309" causality="parameter" variability="fixed"
+      description="How the strut force F moves over a communication step: hold (FMI's default) or linear (the slope of the last two communication points: second-order coupling in a master that holds inputs; see docs/cosimulation.md); codes: hold = 1, linear = 2">
+      <Integer start="1" min="1" max="2"/>
+      <Annotations><Tool name="hydropneumatic"><Items enumeration="ForceExtrapolation"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="F" valueReference="401" causality="input" variability="continuous"
       description="F: strut force on the mass including the static load, positive pushing the mass up (compression positive: HydropneumaticStrut's output strut.F); the start value is the static load M g of the default M = 500 kg; range [-1e7, 1e7] N">

@@ -38,6 +38,11 @@ pub struct SprungMass {
     state: BodyState,
     /// Inputs (F, z_o, v_o, a_o).
     held: HeldInputs<4>,
+    /// `F_extrapolation = linear`.
+    linear_f: bool,
+    /// Time (s) and value (N) of F at the last communication point a step started from: the
+    /// slope of the linear extrapolation.
+    last_f: Option<(f64, f64)>,
 }
 
 fn input_slots() -> [usize; 4] {
@@ -73,6 +78,20 @@ impl Model for SprungMass {
         let m = values.reals[gen::real::M];
         let body = Body::new(m).map_err(|e| groups::invalid("M", e.value, e.range))?;
         let excitation = groups::excitation::excitation(&gen::INFO, &gen::groups::EXCITATION, values)?;
+        let linear_f = {
+            use gen::enums::force_extrapolation as e;
+            match values.integers[gen::integer::F_EXTRAPOLATION] {
+                e::HOLD => false,
+                e::LINEAR => true,
+                code => {
+                    return Err(groups::invalid_item(
+                        "F_extrapolation",
+                        code,
+                        &[(e::HOLD, "hold"), (e::LINEAR, "linear")],
+                    ))
+                }
+            }
+        };
         let u = input_slots().map(|s| values.reals[s]);
         Ok(SprungMass {
             body,
@@ -80,6 +99,8 @@ impl Model for SprungMass {
             t: experiment.start_time,
             state: BodyState::default(),
             held: HeldInputs { raw: u, end: u, der: [0.0; 4] },
+            linear_f,
+            last_f: None,
         })
     }
 
@@ -92,14 +113,27 @@ impl Model for SprungMass {
         _log: &mut dyn Log,
     ) -> Result<(), ModelError> {
         let t_end = t + h;
-        let held = HeldInputs::over_step(inputs, input_slots(), t_end)?;
-        let state = self.body.advance(&self.state, inputs.real(gen::real::F, t), held.der[0], h);
+        let mut held = HeldInputs::over_step(inputs, input_slots(), t_end)?;
+        let mut last_f = self.last_f;
+        if self.linear_f {
+            // Second-order coupling for a master that holds its outputs: F continues the slope
+            // of the last two communication points (held over the first step).
+            let slope = match last_f {
+                Some((t_0, f_0)) if t > t_0 => (held.raw[0] - f_0) / (t - t_0),
+                _ => 0.0,
+            };
+            held.extrapolate(0, slope, h);
+            held.check_finite(t_end)?;
+            last_f = Some((t, held.raw[0]));
+        }
+        let state = self.body.advance(&self.state, held.raw[0], held.der[0], h);
         if !(state.z_p.is_finite() && state.v_p.is_finite()) {
             return Err(ModelError::discard(format!("at t = {t_end} s the motion of the mass is not finite")));
         }
         self.t = t_end;
         self.state = state;
         self.held = held;
+        self.last_f = last_f;
         Ok(())
     }
 
@@ -148,6 +182,13 @@ impl Model for SprungMass {
             state_bytes::put_f64(out, x);
         }
         self.held.write(out);
+        let (known, t_0, f_0) = match self.last_f {
+            Some((t_0, f_0)) => (1.0, t_0, f_0),
+            None => (0.0, 0.0, 0.0),
+        };
+        for x in [known, t_0, f_0] {
+            state_bytes::put_f64(out, x);
+        }
     }
 
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
@@ -157,10 +198,19 @@ impl Model for SprungMass {
             return Err(ModelError::error("serialized FMU state is corrupted (non-finite motion of the mass)"));
         }
         let held = HeldInputs::read(&mut r)?;
+        let (known, t_0, f_0) = (r.f64()?, r.f64()?, r.f64()?);
+        let last_f = if known == 0.0 {
+            None
+        } else if known == 1.0 && t_0.is_finite() && f_0.is_finite() {
+            Some((t_0, f_0))
+        } else {
+            return Err(ModelError::error("serialized FMU state is corrupted (the force history of F_extrapolation)"));
+        };
         r.finish()?;
         self.t = t;
         self.state = BodyState { z_p, v_p };
         self.held = held;
+        self.last_f = last_f;
         Ok(())
     }
 }

@@ -147,6 +147,13 @@ impl<const K: usize> HeldInputs<K> {
         Ok(held)
     }
 
+    /// Moves input `i` along `der` (its rate over the step) instead of the host's derivative:
+    /// the input extrapolation options of the strut and the sprung mass.
+    pub fn extrapolate(&mut self, i: usize, der: f64, h: f64) {
+        self.der[i] = der;
+        self.end[i] = self.raw[i] + der * h;
+    }
+
     pub fn current(&self, now: [f64; K]) -> [f64; K] {
         if now == self.raw {
             self.end
@@ -180,6 +187,8 @@ pub struct Strut {
     fluid_state: SolverState<4>,
     /// Inputs (s, v, a).
     held: HeldInputs<3>,
+    /// `input_extrapolation = kinematic`: s moves along v and v along a over a step.
+    kinematic: bool,
     watch: Watch,
 }
 
@@ -242,6 +251,20 @@ impl Model for Strut {
         if params.fluid == Fluid::Compressible {
             warn_rk4_stability(&strut, &settings, log);
         }
+        let kinematic = {
+            use gen::enums::input_extrapolation as e;
+            match values.integers[gen::integer::INPUT_EXTRAPOLATION] {
+                e::HOLD => false,
+                e::KINEMATIC => true,
+                code => {
+                    return Err(groups::invalid_item(
+                        "input_extrapolation",
+                        code,
+                        &[(e::HOLD, "hold"), (e::KINEMATIC, "kinematic")],
+                    ))
+                }
+            }
+        };
         let r = &values.reals;
         let u = [r[gen::real::S], r[gen::real::V], r[gen::real::A]];
         // Compressible: the internal state starts consistent with the initial motion.
@@ -256,6 +279,7 @@ impl Model for Strut {
             settings,
             fluid_state: SolverState::new(experiment.start_time, x0),
             held: HeldInputs { raw: u, end: u, der: [0.0; 3] },
+            kinematic,
             watch: Watch::default(),
         };
         // The initial inputs must lie in the gas spring's domain.
@@ -276,7 +300,17 @@ impl Model for Strut {
     ) -> Result<(), ModelError> {
         use gen::real as r;
         let t_end = t + h;
-        let HeldInputs { raw, end, der } = HeldInputs::over_step(inputs, [r::S, r::V, r::A], t_end)?;
+        let mut held = HeldInputs::over_step(inputs, [r::S, r::V, r::A], t_end)?;
+        if self.kinematic {
+            // ds/dt = v and dv/dt = a by the inputs' definition: a master that holds its outputs
+            // then drives the strut with a first-order motion, and strut.F at the step's end no
+            // longer lags the motion by a step.
+            let (v, a) = (held.raw[1], held.raw[2]);
+            held.extrapolate(0, v, h);
+            held.extrapolate(1, a, h);
+            held.check_finite(t_end)?;
+        }
+        let HeldInputs { raw, end, der } = held;
         let mut fluid_state = self.fluid_state;
         if self.strut.params.fluid == Fluid::Compressible {
             let motion = LinearStrutMotion {

@@ -7,7 +7,8 @@ stays out of pytest's process; a crash there fails one test, not the session):
     python masters.py {libcosim|ecos} SPEC.json RESULT.json
 
 SPEC: ``{"step": h [s], "steps": n, "models": {instance: fmu_path}, "integers": {"inst::var": v},
-"reals": {"inst::var": v}, "connections": [["inst::out", "inst::in"], ...], "observe": ["inst::var"]}``.
+"reals": {"inst::var": v}, "strings": {"inst::var": text}, "connections": [["inst::out", "inst::in"], ...],
+"observe": ["inst::var"]}``.
 Result: ``{"time": [...], "inst::var": [...], ...}``, one sample after each step.
 """
 
@@ -53,7 +54,15 @@ def run_libcosim(spec: dict) -> dict:
             get_last_error_message(),
         )
     for key, value in spec.get("reals", {}).items():
-        assert ex.real_initial_value(*ref(key, CosimVariableType.REAL), float(value)), (key, get_last_error_message())
+        assert ex.real_initial_value(*ref(key, CosimVariableType.REAL), float(value)), (
+            key,
+            get_last_error_message(),
+        )
+    for key, value in spec.get("strings", {}).items():
+        assert ex.string_initial_value(*ref(key, CosimVariableType.STRING), str(value)), (
+            key,
+            get_last_error_message(),
+        )
     for src, dst in spec.get("connections", []):
         # returns the C status: 0 on success
         status = ex.connect_real_variables(*ref(src, CosimVariableType.REAL), *ref(dst, CosimVariableType.REAL))
@@ -80,6 +89,7 @@ def run_ecos(spec: dict) -> dict:
         structure.make_real_connection(src, dst)
     params = {k: int(v) for k, v in spec.get("integers", {}).items()}
     params |= {k: float(v) for k, v in spec.get("reals", {}).items()}
+    params |= {k: str(v) for k, v in spec.get("strings", {}).items()}
     structure.add_parameter_set("spec", params)
     sim = EcosSimulation(structure=structure, step_size=spec["step"])
     sim.init(parameter_set="spec")

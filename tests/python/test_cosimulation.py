@@ -47,7 +47,10 @@ def reference(case: str, strut: dict) -> np.ndarray:
 
 
 def engine_runs(engine: str, runs: list[dict], tmp_path: pathlib.Path) -> list[dict]:
-    spec_file, result_file = tmp_path / f"{engine}.json", tmp_path / f"{engine}.result.json"
+    spec_file, result_file = (
+        tmp_path / f"{engine}.json",
+        tmp_path / f"{engine}.result.json",
+    )
     spec_file.write_text(json.dumps({"runs": runs}))
     p = subprocess.run(
         [sys.executable, str(MASTERS), engine, str(spec_file), str(result_file)],
@@ -71,15 +74,26 @@ def peak_error(z: list[float], ref: np.ndarray, h: float) -> float:
 
 
 #: Engine variants: engine, fmpy master options (input derivatives, transfer iterations at each
-#: communication point), strut parameters of both the system and the reference (the same names in both FMUs).
+#: communication point), strut parameters of both the system and the reference (the same names in
+#: both FMUs), and the coupling: "extrapolated" is the system as shipped (the strut moves its held
+#: inputs kinematically, the mass extrapolates the force linearly), "hold" a copy of it that binds
+#: both FMUs' extrapolation to FMI's default, inputs held over the step.
 VARIANTS = {
-    "libcosim": ("libcosim", {}, {}),
-    "ecos": ("ecos", {}, {}),
-    "fmpy": ("fmpy", {}, {}),
-    "fmpy+der": ("fmpy", {"derivatives": True}, {}),
-    "fmpy+iter": ("fmpy", {"iterations": 3}, {}),
+    "libcosim": ("libcosim", {}, {}, "hold"),
+    "ecos": ("ecos", {}, {}, "hold"),
+    "fmpy": ("fmpy", {}, {}, "hold"),
+    "fmpy+der": ("fmpy", {"derivatives": True}, {}, "hold"),
+    "fmpy+iter": ("fmpy", {"iterations": 3}, {}, "hold"),
     # Without floating-piston mass the strut's force does not depend on `a`: no algebraic loop.
-    "libcosim M_fp=0": ("libcosim", {}, {"strut.M_fp": 0.0}),
+    "libcosim M_fp=0": ("libcosim", {}, {"strut.M_fp": 0.0}, "hold"),
+    "libcosim+extrap": ("libcosim", {}, {}, "extrapolated"),
+    "ecos+extrap": ("ecos", {}, {}, "extrapolated"),
+    "fmpy+extrap": ("fmpy", {}, {}, "extrapolated"),
+}
+#: The SSD bindings that turn the shipped system's extrapolation off.
+HOLD = {
+    "input_extrapolation": '<ssv:Integer value="1"/>',
+    "F_extrapolation": '<ssv:Integer value="1"/>',
 }
 
 
@@ -88,10 +102,13 @@ def table(request, tmp_path_factory) -> dict:
     """Peak-displacement error {(variant, case): [error at each of STEPS_MS]}."""
     request.getfixturevalue("ecos_ready")
     tmp = tmp_path_factory.mktemp("cosim")
-    ssp = str(ssp_path("StrutIsolator"))
+    ssps = {
+        "extrapolated": str(ssp_path("StrutIsolator")),
+        "hold": str(rebound(ssp_path("StrutIsolator"), tmp / "StrutIsolator-hold.ssp", HOLD)),
+    }
     refs = {}
     specs = {}
-    for variant, (engine, options, strut) in VARIANTS.items():
+    for variant, (engine, options, strut, coupling) in VARIANTS.items():
         for case, (params, horizon) in CASES.items():
             key = (case, tuple(sorted(strut.items())))
             if key not in refs:
@@ -99,7 +116,7 @@ def table(request, tmp_path_factory) -> dict:
             for ms in STEPS_MS:
                 h = ms * 1e-3
                 run = {
-                    "ssp": ssp,
+                    "ssp": ssps[coupling],
                     "step": h,
                     "steps": round(horizon / h),
                     "integers": {f"mass.{k}": v for k, v in params.items()},
@@ -177,13 +194,66 @@ def test_rounded_step_is_within_one_percent_at_1_ms_with_a_better_coupling(table
     assert e[1] < 0.01, e
 
 
+EXTRAPOLATED = ("libcosim+extrap", "ecos+extrap", "fmpy+extrap")
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+@pytest.mark.parametrize("variant", EXTRAPOLATED)
+def test_the_shipped_system_is_within_one_percent_at_1_ms(table, variant, case):
+    # The issue's target, in every engine, with the system as `cargo xtask dist` writes it.
+    e = errors(table, variant, case)
+    assert e[1] < 0.01 and e[0.5] < 0.01, e
+
+
+@pytest.mark.parametrize("variant", EXTRAPOLATED)
+def test_extrapolation_is_a_second_order_coupling(table, variant):
+    held = errors(table, variant.replace("+extrap", ""), "harmonic")
+    ext = errors(table, variant, "harmonic")
+    # Harmonic: below the held coupling at every step, by 5x at 1 ms, and converging at second
+    # order down to the split's physical floor (the floating piston's base-acceleration term
+    # that the fixed-cylinder strut FMU does not see; e[0.5] stands for it): halving the step
+    # from 10 to 5 ms divides the error above the floor by more than 3 (2 for first order).
+    assert all(ext[ms] < held[ms] for ms in STEPS_MS), (ext, held)
+    assert ext[1] < held[1] / 5, (ext, held)
+    assert (ext[10] - ext[0.5]) / (ext[5] - ext[0.5]) > 3, ext
+    held, ext = (
+        errors(table, variant.replace("+extrap", ""), "rounded_step"),
+        errors(table, variant, "rounded_step"),
+    )
+    # Rounded step: below held at 1 ms and 0.5 ms, converging faster than first order ...
+    assert all(ext[ms] < held[ms] / 2 for ms in (1, 0.5)), (ext, held)
+    assert ext[1] / ext[0.5] > 3, ext
+    # ... but extrapolating over steps as long as the shock's rise (1/(nu omega_o) = 8.4 ms)
+    # overshoots: above held at 5 ms; at 10 ms the run leaves the strut's input range (the FMU
+    # refuses it by name) or is worse than held. Hence the step guidance of docs/cosimulation.md.
+    assert ext[5] > held[5], (ext, held)
+    assert np.isnan(ext[10]) or ext[10] > held[10], (ext, held)
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_engines_agree_with_extrapolation(table, case):
+    a, b, c = (np.array(table[(v, case)]) for v in EXTRAPOLATED)
+    # Where libcosim runs (at 10 ms on the rounded step the strut refuses the extrapolated motion
+    # and libcosim and fmpy stop; ecos carries on past the refused fmi2SetReal and diverges).
+    ok = ~np.isnan(a)
+    assert np.array_equal(ok, ~np.isnan(c)), (a, c)
+    assert all(np.isnan(x) or x > 1.0 for x in b[~ok]), b
+    # fmpy's Jacobi master is libcosim's scheme; ecos differs by its time rounding, which the
+    # force slope (F(t_n) - F(t_n-1))/(t_n - t_n-1) carries: within 1 % of the error itself.
+    assert np.allclose(a[ok], c[ok], rtol=0, atol=1e-6), (a, c)
+    assert np.allclose(a[ok], b[ok], rtol=1e-2, atol=0), (a, b)
+
+
 def test_input_derivatives_reduce_the_error_at_fine_steps(table):
     held, der = errors(table, "fmpy", "harmonic"), errors(table, "fmpy+der", "harmonic")
     # Harmonic: smaller at every step, by more than 5x at 1 ms (second order down to the
     # physical difference of the split, the floating piston's base-acceleration term).
     assert all(der[ms] < held[ms] for ms in STEPS_MS), (der, held)
     assert der[1] < held[1] / 5, (der, held)
-    held, der = errors(table, "fmpy", "rounded_step"), errors(table, "fmpy+der", "rounded_step")
+    held, der = (
+        errors(table, "fmpy", "rounded_step"),
+        errors(table, "fmpy+der", "rounded_step"),
+    )
     # Rounded step: smaller at 2 ms and below, and converging faster than first order ...
     assert all(der[ms] < held[ms] for ms in (1, 0.5)), (der, held)
     assert der[1] / der[0.5] > 3, der
@@ -198,8 +268,14 @@ def test_the_algebraic_loop_costs_little(table):
     # 0.1 percentage point of the error with the loop broken at the previous point's `a`, at
     # 2 ms and below: the loop gain alpha^2 M_fp / M is 0.002.
     for case in CASES:
-        with_loop, without = errors(table, "libcosim", case), errors(table, "libcosim M_fp=0", case)
-        assert all(abs(with_loop[ms] - without[ms]) < 1e-3 for ms in (2, 1, 0.5)), (with_loop, without)
+        with_loop, without = (
+            errors(table, "libcosim", case),
+            errors(table, "libcosim M_fp=0", case),
+        )
+        assert all(abs(with_loop[ms] - without[ms]) < 1e-3 for ms in (2, 1, 0.5)), (
+            with_loop,
+            without,
+        )
 
 
 @pytest.mark.parametrize("case", sorted(CASES))

@@ -18,6 +18,7 @@ import stat
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 from conftest import fmu_path
 
@@ -50,7 +51,13 @@ def ecos_ready():
     if not has_libtbb():
         if os.name == "posix" and os.geteuid() == 0 and shutil.which("apt-get"):
             env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-            install = ["apt-get", "install", "-y", "--no-install-recommends", "libtbb12"]
+            install = [
+                "apt-get",
+                "install",
+                "-y",
+                "--no-install-recommends",
+                "libtbb12",
+            ]
             if subprocess.run(install, env=env).returncode != 0:
                 subprocess.run(["apt-get", "update"], env=env, check=True)
                 subprocess.run(install, env=env, check=True)
@@ -112,11 +119,21 @@ def test_isolator_follows_a_base_motion_from_another_model(master, kind, tmp_pat
             "connections": [
                 [f"driver::{y}", f"follower::{u}"] for y, u in (("z_p", "z_o"), ("v_p", "v_o"), ("a_p", "a_o"))
             ],
-            "observe": ["driver::z_p", "driver::z_base", "follower::z_base", "follower::v_base", "follower::z_p"],
+            "observe": [
+                "driver::z_p",
+                "driver::z_base",
+                "follower::z_base",
+                "follower::v_base",
+                "follower::z_p",
+            ],
         },
         tmp_path,
     )
-    driver_zp, driver_base, base = r["driver::z_p"], r["driver::z_base"], r["follower::z_base"]
+    driver_zp, driver_base, base = (
+        r["driver::z_p"],
+        r["driver::z_base"],
+        r["follower::z_base"],
+    )
     assert max(abs(x) for x in driver_zp) > 0.02  # the driver's mass does move
     if kind == 1:
         assert max_abs_diff_lagged(base, driver_zp, LAG[master]) < 1e-12
@@ -140,7 +157,12 @@ def test_vehicle_rolls_on_the_terrain_its_mode_selects(master, kind, tmp_path):
             "models": {"vehicle": fmu_path("TrackedVehicle")},
             "integers": {"vehicle::terrain.kind": kind},
             "reals": {"vehicle::terrain.Y": Y, "vehicle::terrain.f": f},
-            "observe": ["vehicle::wheel[1].y_R", "vehicle::wheel[5].y_R", "vehicle::y_h", "vehicle::a_h"],
+            "observe": [
+                "vehicle::wheel[1].y_R",
+                "vehicle::wheel[5].y_R",
+                "vehicle::y_h",
+                "vehicle::a_h",
+            ],
         },
         tmp_path,
     )
@@ -164,7 +186,10 @@ def test_strut_floating_piston_follows_its_fluid_model(master, fluid, tmp_path):
     r = run(
         master,
         {
-            "models": {"rig": fmu_path("HydropneumaticIsolator"), "strut": fmu_path("HydropneumaticStrut")},
+            "models": {
+                "rig": fmu_path("HydropneumaticIsolator"),
+                "strut": fmu_path("HydropneumaticStrut"),
+            },
             "integers": {"strut::strut.fluid": fluid},
             "connections": [["rig::strut.s", "strut::s"], ["rig::strut.v", "strut::v"]],
             "observe": ["strut::strut.s", "strut::strut.z_fp", "rig::strut.s"],
@@ -178,3 +203,69 @@ def test_strut_floating_piston_follows_its_fluid_model(master, fluid, tmp_path):
         assert max_abs_diff(z_fp, s) < 1e-15
     else:
         assert max_abs_diff(z_fp, s) > 1e-6
+
+
+def test_vehicle_reads_a_measured_profile_named_by_a_string_parameter(master, tmp_path):
+    """terrain.kind = table (5) with terrain.file, a String parameter set through the master: a
+    table of the thesis bump (the semicircle of radius 0.2032 m, 2.5 m ahead of wheel 1) gives
+    wheel 1 the circle itself, within the table's chord error, as the vehicle travels at its
+    default 4.17 m/s."""
+    r_b, x_o, n, v_x = 0.2032, 2.5, 2000, 4.17
+    th = np.pi * (1 - np.arange(n + 1) / n)
+    x = np.concatenate([[-5.0], x_o + r_b * np.cos(th), [20.0]])
+    y = np.concatenate([[0.0], np.maximum(r_b * np.sin(th), 0.0), [0.0]])
+    table = tmp_path / "bump.csv"
+    np.savetxt(table, np.column_stack([x, y]), header="distance m, elevation m")
+    chord = r_b * (1 - np.cos(np.pi / n / 2))
+    r = run(
+        master,
+        {
+            "steps": 120,
+            "models": {"vehicle": fmu_path("TrackedVehicle")},
+            "integers": {"vehicle::terrain.kind": 5},
+            "strings": {"vehicle::terrain.file": str(table)},
+            "observe": ["vehicle::wheel[1].y_R", "vehicle::y_h"],
+        },
+        tmp_path,
+    )
+    t = np.array(r["time"])
+    y_r = np.array(r["vehicle::wheel[1].y_R"])
+    # The table's linear interpolation (terrain.interpolation's default), here numpy's ...
+    assert np.max(np.abs(y_r - np.interp(v_x * t, x, y))) < 1e-12
+    # ... and the circle itself, within the chords' sag (radially r_b (1 - cos(pi / 4n)); steeper
+    # near the bump's edges when measured vertically).
+    circle = np.sqrt(np.maximum(r_b**2 - (v_x * t - x_o) ** 2, 0.0))
+    assert np.max(np.abs(y_r - circle)) < 10 * chord
+    assert max(circle) > 0.9 * r_b  # the run crosses the bump's top
+    assert max(abs(z) for z in r["vehicle::y_h"]) > 1e-3  # and the hull feels it
+
+
+def test_road_profile_fmu_drives_the_vehicle(master, tmp_path):
+    """RoadProfile (ISO 8608 class D random terrain by default) feeds the vehicle's terrain inputs
+    (terrain.kind = input): each wheel applies the profile point it is connected to, one
+    communication step later (the vehicle holds its inputs over a step and its wheel[i].y_R
+    output is the input applied), the points trail each other by the wheel spacing, and the hull
+    responds."""
+    v_x = 4.17
+    r = run(
+        master,
+        {
+            "steps": 200,
+            "models": {
+                "road": fmu_path("RoadProfile"),
+                "vehicle": fmu_path("TrackedVehicle"),
+            },
+            "integers": {"vehicle::terrain.kind": 1},
+            "reals": {"road::v_x": v_x, "vehicle::v_x": v_x},
+            "connections": [[f"road::y_R[{i}]", f"vehicle::y_R[{i}]"] for i in range(1, 6)],
+            "observe": [f"road::y_R[{i}]" for i in (1, 5)]
+            + [f"vehicle::wheel[{i}].y_R" for i in (1, 5)]
+            + ["vehicle::y_h"],
+        },
+        tmp_path,
+    )
+    for i in (1, 5):
+        road, wheel = r[f"road::y_R[{i}]"], r[f"vehicle::wheel[{i}].y_R"]
+        assert max(abs(z) for z in road) > 1e-3  # a rough road
+        assert max_abs_diff_lagged(wheel, road, 1) < 1e-15
+    assert max(abs(z) for z in r["vehicle::y_h"]) > 1e-4

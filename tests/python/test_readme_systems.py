@@ -1,8 +1,9 @@
 """The README's "Using the FMUs in a system" snippets, run as a user would: each in its own Python
 process from a directory holding ``StrutIsolator.ssp``. Each prints the peak |z_p| of 3 s of the
-default 1 Hz harmonic at a 0.5 ms step, which must be the monolithic isolator's within 0.3 %
-(the convergence study of ``test_cosimulation.py`` puts the error at 0.22 % in libcosim and
-ecos at that step)."""
+default 1 Hz harmonic at a 1 ms step, which must be the monolithic isolator's within 0.3 %
+(the convergence study of ``test_cosimulation.py`` puts the shipped system's error at 0.06 % in
+every engine at that step). System (b)'s and (c)'s snippets are checked below against the
+vehicle FMU alone."""
 
 from __future__ import annotations
 
@@ -30,7 +31,12 @@ def snippet(engine: str) -> str:
 
 @pytest.fixture(scope="module")
 def isolator_peak() -> float:
-    r = simulate_fmu(str(fmu_path("HydropneumaticIsolator")), stop_time=3.0, output_interval=5e-4, output=["z_p"])
+    r = simulate_fmu(
+        str(fmu_path("HydropneumaticIsolator")),
+        stop_time=3.0,
+        output_interval=1e-3,
+        output=["z_p"],
+    )
     return float(np.max(np.abs(r["z_p"])))
 
 
@@ -42,14 +48,25 @@ def test_readme_snippet_runs_system_a(engine, tmp_path, isolator_peak, request):
     if engine == "ecos":
         request.getfixturevalue("ecos_ready")
     (tmp_path / "StrutIsolator.ssp").symlink_to(ssp_path("StrutIsolator"))
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]))
+    env = dict(
+        os.environ,
+        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
+    )
     p = subprocess.run(
-        [sys.executable, "-c", snippet(engine)], cwd=tmp_path, capture_output=True, text=True, timeout=300, env=env
+        [sys.executable, "-c", snippet(engine)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
     )
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     m = re.search(r"peak z_p = ([0-9.]+) m", p.stdout)
     assert m, p.stdout[-2000:]
-    assert abs(float(m.group(1)) - isolator_peak) < 3e-3 * isolator_peak, (m.group(1), isolator_peak)
+    assert abs(float(m.group(1)) - isolator_peak) < 3e-3 * isolator_peak, (
+        m.group(1),
+        isolator_peak,
+    )
 
 
 def snippet_c(engine: str) -> str:
@@ -65,9 +82,17 @@ def test_readme_snippet_runs_system_c(engine, tmp_path, request):
     if engine == "ecos":
         request.getfixturevalue("ecos_ready")
     (tmp_path / "SkyhookVehicle.ssp").symlink_to(ssp_path("SkyhookVehicle"))
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]))
+    env = dict(
+        os.environ,
+        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
+    )
     p = subprocess.run(
-        [sys.executable, "-c", snippet_c(engine)], cwd=tmp_path, capture_output=True, text=True, timeout=300, env=env
+        [sys.executable, "-c", snippet_c(engine)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
     )
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     got = dict(re.findall(r"mode (\d): a_h rms = ([0-9.]+) m/s2", p.stdout))
@@ -81,3 +106,51 @@ def test_readme_snippet_runs_system_c(engine, tmp_path, request):
     )["a_h"][1:]
     assert float(got["1"]) == pytest.approx(float(np.sqrt(np.mean(passive**2))), rel=1e-3)
     assert float(got["2"]) < 0.9 * float(got["1"])
+
+
+def snippet_b(engine: str) -> str:
+    m = re.search(rf"<!-- system-b: {engine} -->\n```python\n(.*?)```", README.read_text(), re.S)
+    assert m, f"README has no system (b) snippet for {engine}"
+    return m.group(1)
+
+
+@pytest.fixture(scope="module")
+def constant_speed_peak() -> float:
+    """The same hydropneumatic vehicle alone at the constant 6.94 m/s over the same bump (placed
+    2.5 m ahead, the thesis's set-up): the independent reference of system (b)'s hull bounce."""
+    r = simulate_fmu(
+        str(fmu_path("TrackedVehicle")),
+        stop_time=5.0,
+        output_interval=1e-3,
+        start_values={f"station[{i}].kind": k for i, k in zip(range(1, 6), (3, 1, 1, 1, 3))}
+        | {"terrain.r_B": 0.3048, "terrain.x_o": 2.5, "v_x": 6.94},
+        output=["y_h"],
+    )
+    return float(np.max(np.abs(r["y_h"])))
+
+
+@pytest.mark.parametrize("engine", ["libcosim", "ecos", "fmpy"])
+def test_readme_snippet_runs_system_b(engine, tmp_path, constant_speed_peak, request):
+    # The driveline's PI controller has settled on its setpoint, the thesis's bump speed, before
+    # the bump; the hull's bounce over the bump is then the constant-speed vehicle's.
+    if engine == "ecos":
+        request.getfixturevalue("ecos_ready")
+    (tmp_path / "DrivelineVehicle.ssp").symlink_to(ssp_path("DrivelineVehicle"))
+    env = dict(
+        os.environ,
+        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
+    )
+    p = subprocess.run(
+        [sys.executable, "-c", snippet_b(engine)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+    )
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    speed = re.search(r"speed at the bump = ([0-9.]+) m/s", p.stdout)
+    peak = re.search(r"peak y_h = ([0-9.]+) m", p.stdout)
+    assert speed and peak, p.stdout[-2000:]
+    assert float(speed.group(1)) == pytest.approx(6.94, abs=1e-3)
+    assert float(peak.group(1)) == pytest.approx(constant_speed_peak, rel=1e-3)

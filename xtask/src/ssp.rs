@@ -58,13 +58,21 @@ pub static SYSTEMS: &[System] = &[
             Component {
                 name: "strut",
                 fmu: "HydropneumaticStrut",
-                // The static load of the 500 kg mass, M g (eq. 2.1).
-                parameters: &[("F_static", Value::Real(500.0 * 9.81))],
+                // The static load of the 500 kg mass, M g (eq. 2.1). The strut moves its held inputs
+                // kinematically (s along v, v along a) and the mass extrapolates the strut force
+                // linearly: a second-order coupling in engines that hold inputs (libcosim, ecos),
+                // within 1 % of the monolithic isolator at 1 ms on the rounded step
+                // (docs/cosimulation.md).
+                parameters: &[("F_static", Value::Real(500.0 * 9.81)), ("input_extrapolation", Value::Integer(2))],
             },
             // The excitation is left to the FMU's defaults (the thesis's resonance case, the 0.05 m,
             // 1 Hz harmonic) so that users set it through their engine: ecos applies the SSD's
             // parameter set at initialization, over values set before.
-            Component { name: "mass", fmu: "SprungMass", parameters: &[("M", Value::Real(500.0))] },
+            Component {
+                name: "mass",
+                fmu: "SprungMass",
+                parameters: &[("M", Value::Real(500.0)), ("F_extrapolation", Value::Integer(2))],
+            },
         ],
         connections: &[
             ("mass.s", "strut.s"),

@@ -131,3 +131,60 @@ fn output_derivatives_at_the_harmonic_start_are_right_sided() {
     let dv = m.output_derivative(var("v"), &v).unwrap();
     assert!(dv.abs() < 1e-3, "{dv}");
 }
+
+#[test]
+fn linear_force_extrapolation_integrates_a_ramp_exactly_after_the_first_step() {
+    // F − M g = k t set at each point without its derivative. Held (hold), the mass lags the
+    // ramp by a step; extrapolated along the last two points (linear), every step after the
+    // first (which has no slope yet and holds F = M g) sees the exact ramp.
+    let (k, m, h, n) = (600.0, 500.0, 0.025, 40);
+    let force = |t: f64| m * 9.81 + k * t;
+    let mut held = values();
+    run(&mut held, n, h, force, 0.0);
+    let mut lin = values();
+    lin.integers[gen::integer::F_EXTRAPOLATION] = gen::enums::force_extrapolation::LINEAR;
+    run(&mut lin, n, h, force, 0.0);
+    let t = n as f64 * h;
+    // At rest over [0, h]; from t = h on, F − M g = k t from rest: v = k (t² − h²)/(2M) and
+    // z = k (t³ − h³)/(6M) − k h² (t − h)/(2M).
+    let exact_z = k * (t * t * t - h * h * h) / (6.0 * m) - k * h * h * (t - h) / (2.0 * m);
+    let exact_v = k * (t * t - h * h) / (2.0 * m);
+    assert!((lin.reals[r::Z_P] - exact_z).abs() < 1e-12, "{} vs {exact_z}", lin.reals[r::Z_P]);
+    assert!((lin.reals[r::V_P] - exact_v).abs() < 1e-12);
+    // Held: the force lags by one step each step, a velocity deficit of k t h/(2M) or so.
+    let held_v_err = (held.reals[r::V_P] - k * t * t / (2.0 * m)).abs();
+    let lin_v_err = (lin.reals[r::V_P] - k * t * t / (2.0 * m)).abs();
+    assert!(lin_v_err < held_v_err / 10.0, "{lin_v_err} vs {held_v_err}");
+}
+
+#[test]
+fn linear_force_extrapolation_ignores_host_derivatives_and_survives_a_state_round_trip() {
+    let (k, m, h) = (600.0, 500.0, 0.01);
+    let force = |t: f64| m * 9.81 + k * t;
+    let mut a = values();
+    a.integers[gen::integer::F_EXTRAPOLATION] = gen::enums::force_extrapolation::LINEAR;
+    let mut b = a.clone();
+    let ma = run(&mut a, 10, h, force, 0.0);
+    // A wrong host derivative changes nothing: the slope comes from the points.
+    let mb = run(&mut b, 10, h, force, -1e6);
+    assert_eq!((ma.state, ma.last_f), (mb.state, mb.last_f));
+    // The force history is part of the state.
+    let mut bytes = Vec::new();
+    ma.write_state(&mut bytes);
+    let mut fresh = SprungMass::initialize(&a, &experiment(), &mut Capture::default()).unwrap();
+    fresh.read_state(&bytes).unwrap();
+    assert_eq!(fresh.last_f, Some((9.0 * h, force(9.0 * h))));
+    let mut bad = bytes.clone();
+    let n = bad.len();
+    bad[n - 24..n - 16].copy_from_slice(&0.5f64.to_le_bytes());
+    let e = fresh.read_state(&bad).unwrap_err();
+    assert!(e.to_string().contains("F_extrapolation"), "{e}");
+}
+
+#[test]
+fn unknown_force_extrapolation_code_is_refused_by_name() {
+    let mut v = values();
+    v.integers[gen::integer::F_EXTRAPOLATION] = 3;
+    let e = SprungMass::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.to_string().contains("F_extrapolation = 3") && e.to_string().contains("linear"), "{e}");
+}

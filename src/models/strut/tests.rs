@@ -222,3 +222,33 @@ fn design_validity_outputs_turn_on_exactly_with_their_conditions() {
     step(&mut m, &mut v, 0.0, 0.01, [0.05, 0.5, 0.0], [0.0; 3], &mut Capture::default()).unwrap();
     assert!(v.booleans[b::STRUT_STOP_BEYOND_GAS] && !v.booleans[b::STRUT_PRECHARGE_ABOVE_STATIC]);
 }
+
+#[test]
+fn kinematic_input_extrapolation_moves_s_along_v_and_v_along_a() {
+    // Held inputs (s, v, a) = (0.01, 0.2, 3) over h = 0.01: kinematic gives at the step's end
+    // s = 0.01 + 0.2 h, v = 0.2 + 3 h (ds/dt = v, dv/dt = a), whatever derivatives the host set;
+    // hold keeps them.
+    let h = 0.01;
+    let u = [0.01, 0.2, 3.0];
+    let mut v = values();
+    let mut held = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    step(&mut held, &mut v, 0.0, h, u, [0.0; 3], &mut Capture::default()).unwrap();
+    assert_eq!((v.reals[gen::real::STRUT_S], v.reals[gen::real::STRUT_V]), (u[0], u[1]));
+    let mut v = values();
+    v.integers[gen::integer::INPUT_EXTRAPOLATION] = gen::enums::input_extrapolation::KINEMATIC;
+    let mut kin = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
+    step(&mut kin, &mut v, 0.0, h, u, [5.0, -7.0, 0.0], &mut Capture::default()).unwrap();
+    assert!((v.reals[gen::real::STRUT_S] - (u[0] + u[1] * h)).abs() < 1e-16);
+    assert!((v.reals[gen::real::STRUT_V] - (u[1] + u[2] * h)).abs() < 1e-15);
+    // The force is the strut's at the extrapolated motion (eq. 2.38 through `incompressible`).
+    let f = kin.strut.incompressible(u[0] + u[1] * h, u[1] + u[2] * h, u[2], 0.0).unwrap().f;
+    assert_eq!(v.reals[gen::real::STRUT_F], f);
+}
+
+#[test]
+fn unknown_input_extrapolation_code_is_refused_by_name() {
+    let mut v = values();
+    v.integers[gen::integer::INPUT_EXTRAPOLATION] = 0;
+    let e = Strut::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
+    assert!(e.to_string().contains("input_extrapolation = 0") && e.to_string().contains("kinematic"), "{e}");
+}
