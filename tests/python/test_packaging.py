@@ -101,7 +101,8 @@ STRUT_SHARED = [
     "solver.max_evaluations",
 ]
 INTERFACE = {
-    "HydropneumaticStrut": STRUT_SHARED + ["s", "v", "a", "F_static", "F_dyn"],
+    # The input extrapolation selector of issue 9's coupling study.
+    "HydropneumaticStrut": STRUT_SHARED + ["s", "v", "a", "F_static", "F_dyn", "input_extrapolation"],
     "HydropneumaticIsolator": STRUT_SHARED
     + [
         "M",
@@ -146,6 +147,7 @@ INTERFACE = {
         "s",
         "v",
         "a",
+        "F_extrapolation",
     ],
 }
 
