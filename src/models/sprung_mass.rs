@@ -80,17 +80,8 @@ impl Model for SprungMass {
         let excitation = groups::excitation::excitation(&gen::INFO, &gen::groups::EXCITATION, values)?;
         let linear_f = {
             use gen::enums::force_extrapolation as e;
-            match values.integers[gen::integer::F_EXTRAPOLATION] {
-                e::HOLD => false,
-                e::LINEAR => true,
-                code => {
-                    return Err(groups::invalid_item(
-                        "F_extrapolation",
-                        code,
-                        &[(e::HOLD, "hold"), (e::LINEAR, "linear")],
-                    ))
-                }
-            }
+            let code = values.integers[gen::integer::F_EXTRAPOLATION];
+            groups::choose("F_extrapolation", code, &[(e::HOLD, "hold", false), (e::LINEAR, "linear", true)])?
         };
         let u = input_slots().map(|s| values.reals[s]);
         Ok(SprungMass {

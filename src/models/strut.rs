@@ -253,17 +253,8 @@ impl Model for Strut {
         }
         let kinematic = {
             use gen::enums::input_extrapolation as e;
-            match values.integers[gen::integer::INPUT_EXTRAPOLATION] {
-                e::HOLD => false,
-                e::KINEMATIC => true,
-                code => {
-                    return Err(groups::invalid_item(
-                        "input_extrapolation",
-                        code,
-                        &[(e::HOLD, "hold"), (e::KINEMATIC, "kinematic")],
-                    ))
-                }
-            }
+            let code = values.integers[gen::integer::INPUT_EXTRAPOLATION];
+            groups::choose("input_extrapolation", code, &[(e::HOLD, "hold", false), (e::KINEMATIC, "kinematic", true)])?
         };
         let r = &values.reals;
         let u = [r[gen::real::S], r[gen::real::V], r[gen::real::A]];

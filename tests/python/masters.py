@@ -54,15 +54,9 @@ def run_libcosim(spec: dict) -> dict:
             get_last_error_message(),
         )
     for key, value in spec.get("reals", {}).items():
-        assert ex.real_initial_value(*ref(key, CosimVariableType.REAL), float(value)), (
-            key,
-            get_last_error_message(),
-        )
+        assert ex.real_initial_value(*ref(key, CosimVariableType.REAL), float(value)), (key, get_last_error_message())
     for key, value in spec.get("strings", {}).items():
-        assert ex.string_initial_value(*ref(key, CosimVariableType.STRING), str(value)), (
-            key,
-            get_last_error_message(),
-        )
+        assert ex.string_initial_value(*ref(key, CosimVariableType.STRING), str(value)), (key, get_last_error_message())
     for src, dst in spec.get("connections", []):
         # returns the C status: 0 on success
         status = ex.connect_real_variables(*ref(src, CosimVariableType.REAL), *ref(dst, CosimVariableType.REAL))

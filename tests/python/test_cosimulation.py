@@ -47,10 +47,7 @@ def reference(case: str, strut: dict) -> np.ndarray:
 
 
 def engine_runs(engine: str, runs: list[dict], tmp_path: pathlib.Path) -> list[dict]:
-    spec_file, result_file = (
-        tmp_path / f"{engine}.json",
-        tmp_path / f"{engine}.result.json",
-    )
+    spec_file, result_file = tmp_path / f"{engine}.json", tmp_path / f"{engine}.result.json"
     spec_file.write_text(json.dumps({"runs": runs}))
     p = subprocess.run(
         [sys.executable, str(MASTERS), engine, str(spec_file), str(result_file)],
@@ -91,10 +88,7 @@ VARIANTS = {
     "fmpy+extrap": ("fmpy", {}, {}, "extrapolated"),
 }
 #: The SSD bindings that turn the shipped system's extrapolation off.
-HOLD = {
-    "input_extrapolation": '<ssv:Integer value="1"/>',
-    "F_extrapolation": '<ssv:Integer value="1"/>',
-}
+HOLD = {"input_extrapolation": '<ssv:Integer value="1"/>', "F_extrapolation": '<ssv:Integer value="1"/>'}
 
 
 @pytest.fixture(scope="module")
@@ -216,10 +210,7 @@ def test_extrapolation_is_a_second_order_coupling(table, variant):
     assert all(ext[ms] < held[ms] for ms in STEPS_MS), (ext, held)
     assert ext[1] < held[1] / 5, (ext, held)
     assert (ext[10] - ext[0.5]) / (ext[5] - ext[0.5]) > 3, ext
-    held, ext = (
-        errors(table, variant.replace("+extrap", ""), "rounded_step"),
-        errors(table, variant, "rounded_step"),
-    )
+    held, ext = errors(table, variant.replace("+extrap", ""), "rounded_step"), errors(table, variant, "rounded_step")
     # Rounded step: below held at 1 ms and 0.5 ms, converging faster than first order ...
     assert all(ext[ms] < held[ms] / 2 for ms in (1, 0.5)), (ext, held)
     assert ext[1] / ext[0.5] > 3, ext
@@ -250,10 +241,7 @@ def test_input_derivatives_reduce_the_error_at_fine_steps(table):
     # physical difference of the split, the floating piston's base-acceleration term).
     assert all(der[ms] < held[ms] for ms in STEPS_MS), (der, held)
     assert der[1] < held[1] / 5, (der, held)
-    held, der = (
-        errors(table, "fmpy", "rounded_step"),
-        errors(table, "fmpy+der", "rounded_step"),
-    )
+    held, der = errors(table, "fmpy", "rounded_step"), errors(table, "fmpy+der", "rounded_step")
     # Rounded step: smaller at 2 ms and below, and converging faster than first order ...
     assert all(der[ms] < held[ms] for ms in (1, 0.5)), (der, held)
     assert der[1] / der[0.5] > 3, der
@@ -268,14 +256,8 @@ def test_the_algebraic_loop_costs_little(table):
     # 0.1 percentage point of the error with the loop broken at the previous point's `a`, at
     # 2 ms and below: the loop gain alpha^2 M_fp / M is 0.002.
     for case in CASES:
-        with_loop, without = (
-            errors(table, "libcosim", case),
-            errors(table, "libcosim M_fp=0", case),
-        )
-        assert all(abs(with_loop[ms] - without[ms]) < 1e-3 for ms in (2, 1, 0.5)), (
-            with_loop,
-            without,
-        )
+        with_loop, without = errors(table, "libcosim", case), errors(table, "libcosim M_fp=0", case)
+        assert all(abs(with_loop[ms] - without[ms]) < 1e-3 for ms in (2, 1, 0.5)), (with_loop, without)
 
 
 @pytest.mark.parametrize("case", sorted(CASES))

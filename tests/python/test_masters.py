@@ -51,13 +51,7 @@ def ecos_ready():
     if not has_libtbb():
         if os.name == "posix" and os.geteuid() == 0 and shutil.which("apt-get"):
             env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-            install = [
-                "apt-get",
-                "install",
-                "-y",
-                "--no-install-recommends",
-                "libtbb12",
-            ]
+            install = ["apt-get", "install", "-y", "--no-install-recommends", "libtbb12"]
             if subprocess.run(install, env=env).returncode != 0:
                 subprocess.run(["apt-get", "update"], env=env, check=True)
                 subprocess.run(install, env=env, check=True)
@@ -119,21 +113,11 @@ def test_isolator_follows_a_base_motion_from_another_model(master, kind, tmp_pat
             "connections": [
                 [f"driver::{y}", f"follower::{u}"] for y, u in (("z_p", "z_o"), ("v_p", "v_o"), ("a_p", "a_o"))
             ],
-            "observe": [
-                "driver::z_p",
-                "driver::z_base",
-                "follower::z_base",
-                "follower::v_base",
-                "follower::z_p",
-            ],
+            "observe": ["driver::z_p", "driver::z_base", "follower::z_base", "follower::v_base", "follower::z_p"],
         },
         tmp_path,
     )
-    driver_zp, driver_base, base = (
-        r["driver::z_p"],
-        r["driver::z_base"],
-        r["follower::z_base"],
-    )
+    driver_zp, driver_base, base = r["driver::z_p"], r["driver::z_base"], r["follower::z_base"]
     assert max(abs(x) for x in driver_zp) > 0.02  # the driver's mass does move
     if kind == 1:
         assert max_abs_diff_lagged(base, driver_zp, LAG[master]) < 1e-12
@@ -157,12 +141,7 @@ def test_vehicle_rolls_on_the_terrain_its_mode_selects(master, kind, tmp_path):
             "models": {"vehicle": fmu_path("TrackedVehicle")},
             "integers": {"vehicle::terrain.kind": kind},
             "reals": {"vehicle::terrain.Y": Y, "vehicle::terrain.f": f},
-            "observe": [
-                "vehicle::wheel[1].y_R",
-                "vehicle::wheel[5].y_R",
-                "vehicle::y_h",
-                "vehicle::a_h",
-            ],
+            "observe": ["vehicle::wheel[1].y_R", "vehicle::wheel[5].y_R", "vehicle::y_h", "vehicle::a_h"],
         },
         tmp_path,
     )
@@ -186,10 +165,7 @@ def test_strut_floating_piston_follows_its_fluid_model(master, fluid, tmp_path):
     r = run(
         master,
         {
-            "models": {
-                "rig": fmu_path("HydropneumaticIsolator"),
-                "strut": fmu_path("HydropneumaticStrut"),
-            },
+            "models": {"rig": fmu_path("HydropneumaticIsolator"), "strut": fmu_path("HydropneumaticStrut")},
             "integers": {"strut::strut.fluid": fluid},
             "connections": [["rig::strut.s", "strut::s"], ["rig::strut.v", "strut::v"]],
             "observe": ["strut::strut.s", "strut::strut.z_fp", "rig::strut.s"],
@@ -251,10 +227,7 @@ def test_road_profile_fmu_drives_the_vehicle(master, tmp_path):
         master,
         {
             "steps": 200,
-            "models": {
-                "road": fmu_path("RoadProfile"),
-                "vehicle": fmu_path("TrackedVehicle"),
-            },
+            "models": {"road": fmu_path("RoadProfile"), "vehicle": fmu_path("TrackedVehicle")},
             "integers": {"vehicle::terrain.kind": 1},
             "reals": {"road::v_x": v_x, "vehicle::v_x": v_x},
             "connections": [[f"road::y_R[{i}]", f"vehicle::y_R[{i}]"] for i in range(1, 6)],

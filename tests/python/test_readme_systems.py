@@ -22,21 +22,34 @@ README = pathlib.Path(__file__).resolve().parents[2] / "README.md"
 PACKAGE = pathlib.Path(__file__).resolve().parents[2] / "python"
 
 
-def snippet(engine: str) -> str:
-    text = README.read_text()
-    m = re.search(rf"<!-- system-a: {engine} -->\n```python\n(.*?)```", text, re.S)
-    assert m, f"README has no system (a) snippet for {engine}"
+def snippet(system: str, engine: str) -> str:
+    m = re.search(rf"<!-- system-{system}: {engine} -->\n```python\n(.*?)```", README.read_text(), re.DOTALL)
+    assert m, f"README has no system ({system}) snippet for {engine}"
     return m.group(1)
+
+
+def run_snippet(system: str, engine: str, ssp: str, tmp_path: pathlib.Path, request) -> str:
+    """Run the README's snippet of ``system`` for ``engine`` in its own Python, from a directory
+    holding ``ssp`` as the user would; its standard output."""
+    if engine == "ecos":
+        request.getfixturevalue("ecos_ready")
+    (tmp_path / f"{ssp}.ssp").symlink_to(ssp_path(ssp))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]))
+    p = subprocess.run(
+        [sys.executable, "-c", snippet(system, engine)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+    )
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    return p.stdout
 
 
 @pytest.fixture(scope="module")
 def isolator_peak() -> float:
-    r = simulate_fmu(
-        str(fmu_path("HydropneumaticIsolator")),
-        stop_time=3.0,
-        output_interval=1e-3,
-        output=["z_p"],
-    )
+    r = simulate_fmu(str(fmu_path("HydropneumaticIsolator")), stop_time=3.0, output_interval=1e-3, output=["z_p"])
     return float(np.max(np.abs(r["z_p"])))
 
 
@@ -45,58 +58,19 @@ from test_masters import ecos_ready  # noqa: E402,F401  (the fixture that readie
 
 @pytest.mark.parametrize("engine", ["libcosim", "ecos", "fmpy"])
 def test_readme_snippet_runs_system_a(engine, tmp_path, isolator_peak, request):
-    if engine == "ecos":
-        request.getfixturevalue("ecos_ready")
-    (tmp_path / "StrutIsolator.ssp").symlink_to(ssp_path("StrutIsolator"))
-    env = dict(
-        os.environ,
-        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
-    )
-    p = subprocess.run(
-        [sys.executable, "-c", snippet(engine)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-    )
-    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
-    m = re.search(r"peak z_p = ([0-9.]+) m", p.stdout)
-    assert m, p.stdout[-2000:]
-    assert abs(float(m.group(1)) - isolator_peak) < 3e-3 * isolator_peak, (
-        m.group(1),
-        isolator_peak,
-    )
-
-
-def snippet_c(engine: str) -> str:
-    m = re.search(rf"<!-- system-c: {engine} -->\n```python\n(.*?)```", README.read_text(), re.S)
-    assert m, f"README has no system (c) snippet for {engine}"
-    return m.group(1)
+    out = run_snippet("a", engine, "StrutIsolator", tmp_path, request)
+    m = re.search(r"peak z_p = ([0-9.]+) m", out)
+    assert m, out[-2000:]
+    assert abs(float(m.group(1)) - isolator_peak) < 3e-3 * isolator_peak, (m.group(1), isolator_peak)
 
 
 @pytest.mark.parametrize("engine", ["libcosim", "ecos", "fmpy"])
 def test_readme_snippet_runs_system_c(engine, tmp_path, request):
     # Passive is the vehicle FMU alone (u = 1); skyhook lowers the hull's bounce acceleration
     # (docs/cosimulation.md: -18 % on this bump, asserted there in all three engines).
-    if engine == "ecos":
-        request.getfixturevalue("ecos_ready")
-    (tmp_path / "SkyhookVehicle.ssp").symlink_to(ssp_path("SkyhookVehicle"))
-    env = dict(
-        os.environ,
-        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
-    )
-    p = subprocess.run(
-        [sys.executable, "-c", snippet_c(engine)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-    )
-    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
-    got = dict(re.findall(r"mode (\d): a_h rms = ([0-9.]+) m/s2", p.stdout))
-    assert set(got) == {"1", "2"}, p.stdout[-2000:]
+    out = run_snippet("c", engine, "SkyhookVehicle", tmp_path, request)
+    got = dict(re.findall(r"mode (\d): a_h rms = ([0-9.]+) m/s2", out))
+    assert set(got) == {"1", "2"}, out[-2000:]
     passive = simulate_fmu(
         str(fmu_path("TrackedVehicle")),
         stop_time=4.0,
@@ -106,12 +80,6 @@ def test_readme_snippet_runs_system_c(engine, tmp_path, request):
     )["a_h"][1:]
     assert float(got["1"]) == pytest.approx(float(np.sqrt(np.mean(passive**2))), rel=1e-3)
     assert float(got["2"]) < 0.9 * float(got["1"])
-
-
-def snippet_b(engine: str) -> str:
-    m = re.search(rf"<!-- system-b: {engine} -->\n```python\n(.*?)```", README.read_text(), re.S)
-    assert m, f"README has no system (b) snippet for {engine}"
-    return m.group(1)
 
 
 @pytest.fixture(scope="module")
@@ -133,24 +101,9 @@ def constant_speed_peak() -> float:
 def test_readme_snippet_runs_system_b(engine, tmp_path, constant_speed_peak, request):
     # The driveline's PI controller has settled on its setpoint, the thesis's bump speed, before
     # the bump; the hull's bounce over the bump is then the constant-speed vehicle's.
-    if engine == "ecos":
-        request.getfixturevalue("ecos_ready")
-    (tmp_path / "DrivelineVehicle.ssp").symlink_to(ssp_path("DrivelineVehicle"))
-    env = dict(
-        os.environ,
-        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
-    )
-    p = subprocess.run(
-        [sys.executable, "-c", snippet_b(engine)],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        env=env,
-    )
-    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
-    speed = re.search(r"speed at the bump = ([0-9.]+) m/s", p.stdout)
-    peak = re.search(r"peak y_h = ([0-9.]+) m", p.stdout)
-    assert speed and peak, p.stdout[-2000:]
+    out = run_snippet("b", engine, "DrivelineVehicle", tmp_path, request)
+    speed = re.search(r"speed at the bump = ([0-9.]+) m/s", out)
+    peak = re.search(r"peak y_h = ([0-9.]+) m", out)
+    assert speed and peak, out[-2000:]
     assert float(speed.group(1)) == pytest.approx(6.94, abs=1e-3)
     assert float(peak.group(1)) == pytest.approx(constant_speed_peak, rel=1e-3)

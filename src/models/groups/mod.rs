@@ -49,5 +49,14 @@ pub fn invalid_item(name: &str, code: i32, items: &[(i32, &str)]) -> ModelError 
     ModelError::error(format!("parameter {name} = {code} is invalid: valid items {}", items.join(", ")))
 }
 
+/// The value of a mode selector's code: `items` are `(code, item name, value)`; an unknown code
+/// is refused by [`invalid_item`].
+pub fn choose<T: Copy>(name: &str, code: i32, items: &[(i32, &str, T)]) -> Result<T, ModelError> {
+    match items.iter().find(|(c, _, _)| *c == code) {
+        Some(&(_, _, value)) => Ok(value),
+        None => Err(invalid_item(name, code, &items.iter().map(|&(c, n, _)| (c, n)).collect::<Vec<_>>())),
+    }
+}
+
 #[cfg(test)]
 mod tests;

@@ -111,3 +111,12 @@ fn strut_physics_errors_name_the_fmus_variable() {
     );
     assert_eq!(m.message, "parameter F_static = -1 is invalid: valid range > 0");
 }
+
+#[test]
+fn a_mode_selector_maps_its_codes_and_refuses_others_listing_the_items() {
+    let items = [(1, "hold", 'h'), (2, "linear", 'l')];
+    assert_eq!(super::choose("F_extrapolation", 2, &items).unwrap(), 'l');
+    assert_eq!(super::choose("F_extrapolation", 1, &items).unwrap(), 'h');
+    let e = super::choose("F_extrapolation", 7, &items).unwrap_err().to_string();
+    assert!(e.contains("parameter F_extrapolation = 7 is invalid: valid items 1 (hold), 2 (linear)"), "{e}");
+}
