@@ -267,17 +267,7 @@ impl crate::solver::OdeSystem<3> for Longitudinal {
     /// speed reaching the corner of the traction law (±P_max/F_max) or an edge of the rolling
     /// band (±v_ε), and the controller's unsaturated throttle reaching ±1.
     fn step_limit(&self, t: f64, y: &[f64; 3], dy: &[f64; 3]) -> f64 {
-        #[inline]
-        fn ahead(x: f64, rate: f64, edge: f64, floor: f64) -> f64 {
-            let d = edge - x;
-            if d * rate > 0.0 {
-                (d / rate).max(floor)
-            } else if d == 0.0 && rate != 0.0 {
-                floor
-            } else {
-                f64::INFINITY
-            }
-        }
+        use crate::solver::time_to_edge as ahead;
         let p = &self.params;
         let (v, a) = (y[1], dy[1]);
         let mut tau = f64::INFINITY;

@@ -379,17 +379,7 @@ impl Strut {
     /// finite right at an edge; ∞ when nothing is ahead. For [`crate::solver::OdeSystem::step_limit`].
     #[inline]
     pub fn time_to_kink(&self, s: f64, v: f64, a: f64) -> f64 {
-        #[inline]
-        fn ahead(x: f64, rate: f64, edge: f64, floor: f64) -> f64 {
-            let d = edge - x;
-            if d * rate > 0.0 {
-                (d / rate).max(floor)
-            } else if d == 0.0 && rate != 0.0 {
-                floor
-            } else {
-                f64::INFINITY
-            }
-        }
+        use crate::solver::time_to_edge as ahead;
         let p = &self.params;
         let mut tau = f64::INFINITY;
         if p.f_f > 0.0 && a != 0.0 {

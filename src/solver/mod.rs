@@ -30,6 +30,22 @@ use nalgebra::{Const, DimMin};
 use std::convert::Infallible;
 use std::fmt;
 
+/// Time for `x`, moving at `rate`, to reach `edge`: the building block of
+/// [`OdeSystem::step_limit`] predictions. Never below `floor` (a kink approached ever more
+/// slowly must not stall the integrator); `floor` when `x` sits on the edge and moves; infinite
+/// when it moves away or not at all.
+#[inline]
+pub fn time_to_edge(x: f64, rate: f64, edge: f64, floor: f64) -> f64 {
+    let d = edge - x;
+    if d * rate > 0.0 {
+        (d / rate).max(floor)
+    } else if d == 0.0 && rate != 0.0 {
+        floor
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// A first-order ODE y' = f(t, y) of dimension `N`.
 pub trait OdeSystem<const N: usize> {
     /// Why the right-hand side could not be evaluated (the state left the model's domain).

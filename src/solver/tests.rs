@@ -512,3 +512,17 @@ fn observed_integration_is_the_same_bits_and_its_pieces_cover_the_calls() {
         }
     }
 }
+
+#[test]
+fn time_to_edge_is_distance_over_rate_towards_the_edge_only() {
+    use super::time_to_edge;
+    assert_eq!(time_to_edge(0.0, 2.0, 1.0, 0.0), 0.5);
+    assert_eq!(time_to_edge(0.0, -2.0, -1.0, 0.0), 0.5);
+    // Moving away, or not moving: no kink ahead.
+    assert_eq!(time_to_edge(0.0, -2.0, 1.0, 0.0), f64::INFINITY);
+    assert_eq!(time_to_edge(0.0, 0.0, 1.0, 0.0), f64::INFINITY);
+    // Close to the edge the floor holds; on the edge and moving, the floor.
+    assert_eq!(time_to_edge(0.999, 2.0, 1.0, 0.01), 0.01);
+    assert_eq!(time_to_edge(1.0, 2.0, 1.0, 0.01), 0.01);
+    assert_eq!(time_to_edge(1.0, 0.0, 1.0, 0.01), f64::INFINITY);
+}
