@@ -1,15 +1,24 @@
-"""Run one co-simulation in an FMI master that nobody here wrote, as a user of that master would:
-DNV's libcosim (PyPI ``libcosimpy``) or ecos (PyPI ``ecospy``).
+"""Run one co-simulation in an FMI master, as a user of that master would: DNV's libcosim (PyPI
+``libcosimpy``) and ecos (PyPI ``ecospy``), which nobody here wrote, either on FMUs coupled by
+the spec or on an SSP system they load themselves; and, for SSP systems, fmpy (it reads the SSD
+with ``fmpy.ssp.ssd`` and the package's fixed-step master on fmpy's FMU API runs it,
+``hydropneumatic_repro.ssp``: fmpy's own ``simulate_ssp`` starts every connection at 0 and ignores
+the SSD's parameter bindings).
 
-Used by ``test_masters.py``, which starts it in a child process (a master's native library
-stays out of pytest's process; a crash there fails one test, not the session):
+The tests start it in a child process (``systems.run_master``; a master's native library stays
+out of pytest's process, and a crash there fails one test, not the session):
 
-    python masters.py {libcosim|ecos} SPEC.json RESULT.json
+    python masters.py {libcosim|ecos|fmpy} SPEC.json RESULT.json
 
-SPEC: ``{"step": h [s], "steps": n, "models": {instance: fmu_path}, "integers": {"inst::var": v},
-"reals": {"inst::var": v}, "strings": {"inst::var": text}, "connections": [["inst::out", "inst::in"], ...],
-"observe": ["inst::var"]}``.
-Result: ``{"time": [...], "inst::var": [...], ...}``, one sample after each step.
+SPEC: ``{"step": h [s], "steps": n, "integers": {"inst::var": v}, "reals": {"inst::var": v},
+"strings": {"inst::var": text}, "observe": ["inst::var"]}`` with either ``"models": {instance:
+fmu_path}`` and ``"connections": [["inst::out", "inst::in"], ...]`` (libcosim, ecos) or
+``"ssp": path`` (every master). A key is the instance name, ``::`` (or the first dot) and the
+variable name. fmpy only: ``derivatives`` passes first-order input derivatives, ``iterations``
+transfers that many more times at each communication point.
+Result: ``{"time": [...], "inst::var": [...], ...}`` (keys as given), one sample after each
+step. A SPEC of the form ``{"runs": [spec, ...]}`` runs each in turn (one process start per
+master) and gives ``{"runs": [result, ...]}``, a failed run as ``{"error": message}``.
 """
 
 from __future__ import annotations
@@ -19,7 +28,9 @@ import sys
 
 
 def split(key: str) -> tuple[str, str]:
-    instance, _, variable = key.partition("::")
+    instance, sep, variable = key.partition("::")
+    if not sep:
+        instance, _, variable = key.partition(".")
     return instance, variable
 
 
@@ -31,16 +42,24 @@ def run_libcosim(spec: dict) -> dict:
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     # libcosim counts time in integer nanoseconds.
-    ex = CosimExecution.from_step_size(step_size=round(spec["step"] * 1e9))
-    index, refs = {}, {}
-    for name, path in spec["models"].items():
-        index[name] = ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name=name))
-        refs[name] = {
-            v.name.decode(): (v.reference, CosimVariableType(v.type)) for v in ex.slave_variables(index[name])
-        }
+    step = round(spec["step"] * 1e9)
+    index = {}
+    if "ssp" in spec:
+        ex = CosimExecution.from_ssp_file(spec["ssp"], step_size=step)
+    else:
+        ex = CosimExecution.from_step_size(step_size=step)
+        for name, path in spec["models"].items():
+            index[name] = ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name=name))
+    refs = {}
 
     def ref(key: str, expected: CosimVariableType) -> tuple[int, int]:
         inst, var = split(key)
+        if inst not in refs:
+            if inst not in index:
+                index[inst] = ex.slave_index_from_instance_name(inst)
+            refs[inst] = {
+                v.name.decode(): (v.reference, CosimVariableType(v.type)) for v in ex.slave_variables(index[inst])
+            }
         if var not in refs[inst]:
             raise KeyError(f"libcosim does not offer variable {var!r} of {inst} (ignored by its FMI import?)")
         vr, ty = refs[inst][var]
@@ -48,15 +67,14 @@ def run_libcosim(spec: dict) -> dict:
             raise TypeError(f"libcosim sees {key} as {ty}, not {expected}")
         return index[inst], vr
 
-    for key, value in spec.get("integers", {}).items():
-        assert ex.integer_initial_value(*ref(key, CosimVariableType.INTEGER), int(value)), (
-            key,
-            get_last_error_message(),
-        )
-    for key, value in spec.get("reals", {}).items():
-        assert ex.real_initial_value(*ref(key, CosimVariableType.REAL), float(value)), (key, get_last_error_message())
-    for key, value in spec.get("strings", {}).items():
-        assert ex.string_initial_value(*ref(key, CosimVariableType.STRING), str(value)), (key, get_last_error_message())
+    setters = (
+        ("integers", CosimVariableType.INTEGER, ex.integer_initial_value, int),
+        ("reals", CosimVariableType.REAL, ex.real_initial_value, float),
+        ("strings", CosimVariableType.STRING, ex.string_initial_value, str),
+    )
+    for group, ty, set_initial, convert in setters:
+        for key, value in spec.get(group, {}).items():
+            assert set_initial(*ref(key, ty), convert(value)), (key, get_last_error_message())
     for src, dst in spec.get("connections", []):
         # returns the C status: 0 on success
         status = ex.connect_real_variables(*ref(src, CosimVariableType.REAL), *ref(dst, CosimVariableType.REAL))
@@ -76,32 +94,60 @@ def run_libcosim(spec: dict) -> dict:
 def run_ecos(spec: dict) -> dict:
     from ecospy import EcosSimulation, EcosSimulationStructure
 
-    structure = EcosSimulationStructure()
-    for name, path in spec["models"].items():
-        structure.add_model(name, path)
-    for src, dst in spec.get("connections", []):
-        structure.make_real_connection(src, dst)
-    params = {k: int(v) for k, v in spec.get("integers", {}).items()}
-    params |= {k: float(v) for k, v in spec.get("reals", {}).items()}
-    params |= {k: str(v) for k, v in spec.get("strings", {}).items()}
-    structure.add_parameter_set("spec", params)
-    sim = EcosSimulation(structure=structure, step_size=spec["step"])
-    sim.init(parameter_set="spec")
+    def ident(key: str) -> str:
+        return "::".join(split(key))
+
+    params = {ident(k): int(v) for k, v in spec.get("integers", {}).items()}
+    params |= {ident(k): float(v) for k, v in spec.get("reals", {}).items()}
+    params |= {ident(k): str(v) for k, v in spec.get("strings", {}).items()}
+    if "ssp" in spec:
+        sim = EcosSimulation(step_size=spec["step"], ssp_path=spec["ssp"])
+        setters = {int: sim.set_integer, float: sim.set_real, str: sim.set_string}
+        for key, value in params.items():
+            setters[type(value)](key, value)
+        # ecos applies the SSD's parameter sets of the name given here (xtask names them all so),
+        # over the values set before.
+        sim.init(parameter_set="default")
+    else:
+        structure = EcosSimulationStructure()
+        for name, path in spec["models"].items():
+            structure.add_model(name, path)
+        for src, dst in spec.get("connections", []):
+            structure.make_real_connection(ident(src), ident(dst))
+        structure.add_parameter_set("spec", params)
+        sim = EcosSimulation(structure=structure, step_size=spec["step"])
+        sim.init(parameter_set="spec")
     out: dict = {"time": []} | {key: [] for key in spec["observe"]}
     for _ in range(spec["steps"]):
         sim.step()
         out["time"].append(sim.get_time())
         for key in spec["observe"]:
-            out[key].append(sim.get_real(key))
+            out[key].append(sim.get_real(ident(key)))
     sim.terminate()
     return out
+
+
+def run_fmpy(spec: dict) -> dict:
+    from hydropneumatic_repro.ssp import run_ssp
+
+    return run_ssp(spec)
+
+
+def attempt(run, spec: dict) -> dict:
+    """One run of a list: a run the FMUs refuse (a diverging coupling drives an input out of its
+    range) is reported as ``{"error": message}`` and the others go on."""
+    try:
+        return run(spec)
+    except Exception as e:  # noqa: BLE001 (the master's own error types differ)
+        return {"error": f"{type(e).__name__}: {e}"}
 
 
 if __name__ == "__main__":
     master, spec_path, result_path = sys.argv[1:4]
     with open(spec_path) as f:
         spec = json.load(f)
-    result = {"libcosim": run_libcosim, "ecos": run_ecos}[master](spec)
+    run = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}[master]
+    result = {"runs": [attempt(run, r) for r in spec["runs"]]} if "runs" in spec else run(spec)
     # A file, not stdout: the masters write their own log lines there.
     with open(result_path, "w") as f:
         json.dump(result, f)

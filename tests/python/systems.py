@@ -1,4 +1,4 @@
-"""Helpers of the SSP system tests: one child process per engine (``ssp_masters.py``), the
+"""Helpers of the SSP system tests: one child process per engine (``masters.py``), the
 engines started together (each keeps a core busy)."""
 
 from __future__ import annotations
@@ -11,30 +11,40 @@ import sys
 import numpy as np
 import pytest
 
-MASTERS = pathlib.Path(__file__).with_name("ssp_masters.py")
+MASTERS = pathlib.Path(__file__).with_name("masters.py")
 ENGINES = ("libcosim", "ecos", "fmpy")
 
 
+def start(engine: str, spec: dict, tmp_path: pathlib.Path, tag: str = "") -> tuple[subprocess.Popen, pathlib.Path]:
+    """Start ``masters.py`` on ``spec`` in a child process; its result file."""
+    spec_file, result_file = tmp_path / f"{engine}{tag}.json", tmp_path / f"{engine}{tag}.result.json"
+    spec_file.write_text(json.dumps(spec))
+    cmd = [sys.executable, str(MASTERS), engine, str(spec_file), str(result_file)]
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True), result_file
+
+
+def finish(engine: str, started: tuple[subprocess.Popen, pathlib.Path], timeout: float = 900) -> dict:
+    """The result of a run :func:`start` began; the test fails with the master's output if it
+    failed."""
+    p, result_file = started
+    stdout, stderr = p.communicate(timeout=timeout)
+    if p.returncode != 0 or not result_file.is_file():
+        pytest.fail(f"{engine} run failed (exit {p.returncode}):\n{stdout[-3000:]}\n{stderr[-3000:]}")
+    return json.loads(result_file.read_text())
+
+
+def run_master(engine: str, spec: dict, tmp_path: pathlib.Path) -> dict:
+    """One spec (or ``{"runs": [...]}``) in ``engine``, in a child process."""
+    return finish(engine, start(engine, spec, tmp_path))
+
+
 def run_engines(runs: dict[str, list[dict]], tmp_path: pathlib.Path) -> dict[str, list[dict]]:
-    """``{engine: [spec, ...]}`` → ``{engine: [result, ...]}`` (results as numpy arrays)."""
-    procs = {}
-    for engine, specs in runs.items():
-        spec_file, result_file = (
-            tmp_path / f"{engine}.json",
-            tmp_path / f"{engine}.result.json",
-        )
-        spec_file.write_text(json.dumps({"runs": specs}))
-        cmd = [sys.executable, str(MASTERS), engine, str(spec_file), str(result_file)]
-        procs[engine] = (
-            subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True),
-            result_file,
-        )
+    """``{engine: [spec, ...]}`` → ``{engine: [result, ...]}`` (results as numpy arrays), the
+    engines started together."""
+    started = {engine: start(engine, {"runs": specs}, tmp_path) for engine, specs in runs.items()}
     out = {}
-    for engine, (p, result_file) in procs.items():
-        stdout, stderr = p.communicate(timeout=900)
-        if p.returncode != 0 or not result_file.is_file():
-            pytest.fail(f"{engine} run failed (exit {p.returncode}):\n{stdout[-3000:]}\n{stderr[-3000:]}")
-        results = json.loads(result_file.read_text())["runs"]
+    for engine, job in started.items():
+        results = finish(engine, job)["runs"]
         for r in results:
             assert "error" not in r, (engine, r)
         out[engine] = [{k: np.asarray(v) for k, v in r.items()} for r in results]

@@ -1,6 +1,7 @@
 """System (a) of issue 9: ``StrutIsolator.ssp`` (HydropneumaticStrut + SprungMass) against the
 monolithic HydropneumaticIsolator, in three engines: libcosim and ecos load the SSP, fmpy reads it
-and runs it with the fixed-step master of ``ssp_masters.py``. Each engine runs in a child process.
+and runs it with the fixed-step master of ``hydropneumatic_repro.ssp``. Each engine runs in a child
+process (``masters.py``).
 
 As the communication step h shrinks the peak displacement of the mass converges to the
 isolator's, on the 1 Hz harmonic and on the rounded step (eq. 3.5). Both are a mass of 500 kg on
@@ -12,17 +13,14 @@ break with the previous communication point's value. The table goes to docs/cosi
 
 from __future__ import annotations
 
-import json
 import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 from conftest import fmu_path, ssp_path
 from fmpy import simulate_fmu
+from systems import run_master
 
-MASTERS = pathlib.Path(__file__).with_name("ssp_masters.py")
 STEPS_MS = (10, 5, 2, 1, 0.5)  # communication steps, ms
 #: Excitation cases: (isolator / SprungMass parameter overrides, horizon in s covering the peak).
 CASES = {
@@ -47,17 +45,7 @@ def reference(case: str, strut: dict) -> np.ndarray:
 
 
 def engine_runs(engine: str, runs: list[dict], tmp_path: pathlib.Path) -> list[dict]:
-    spec_file, result_file = tmp_path / f"{engine}.json", tmp_path / f"{engine}.result.json"
-    spec_file.write_text(json.dumps({"runs": runs}))
-    p = subprocess.run(
-        [sys.executable, str(MASTERS), engine, str(spec_file), str(result_file)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    if p.returncode != 0 or not result_file.is_file():
-        pytest.fail(f"{engine} run failed (exit {p.returncode}):\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
-    return json.loads(result_file.read_text())["runs"]
+    return run_master(engine, {"runs": runs}, tmp_path)["runs"]
 
 
 def peak_error(z: list[float], ref: np.ndarray, h: float) -> float:

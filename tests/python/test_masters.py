@@ -1,28 +1,26 @@
 """The FMUs in two FMI masters of the Open Simulation Platform's family that nobody here wrote:
 DNV's libcosim (``libcosimpy``) and ecos (``ecospy``). Each run is a child process
-(``masters.py``). For each FMU a mode selector (an Integer parameter: neither master imports
-FMI Enumeration variables) is set through the master, and the response must change as that mode
-says: the isolator takes its base motion from another model through its inputs, the vehicle
-rolls on harmonic terrain, the strut's floating piston decouples with compressible oil.
+(``masters.py``, through ``systems.run_master``). For each FMU a mode selector (an Integer
+parameter: neither master imports FMI Enumeration variables) is set through the master, and the
+response must change as that mode says: the isolator takes its base motion from another model
+through its inputs, the vehicle rolls on harmonic terrain, the strut's floating piston decouples with compressible oil.
 """
 
 from __future__ import annotations
 
 import importlib.util
-import json
 import math
 import os
 import pathlib
 import shutil
 import stat
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 from conftest import fmu_path
+from systems import run_master
 
-MASTERS = pathlib.Path(__file__).with_name("masters.py")
 H = 0.005  # communication step, s
 STEPS = 300  # 1.5 s
 
@@ -69,17 +67,7 @@ def master(request):
 def run(master: str, spec: dict, tmp_path: pathlib.Path) -> dict:
     spec = {"step": H, "steps": STEPS} | spec
     spec["models"] = {k: str(v) for k, v in spec["models"].items()}
-    spec_file, result_file = tmp_path / "spec.json", tmp_path / "result.json"
-    spec_file.write_text(json.dumps(spec))
-    p = subprocess.run(
-        [sys.executable, str(MASTERS), master, str(spec_file), str(result_file)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    if p.returncode != 0 or not result_file.is_file():
-        pytest.fail(f"{master} run failed (exit {p.returncode}):\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
-    return json.loads(result_file.read_text())
+    return run_master(master, spec, tmp_path)
 
 
 def max_abs_diff(a, b) -> float:
