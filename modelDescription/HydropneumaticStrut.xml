@@ -260,6 +260,21 @@
       <Boolean/>
       <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
     </ScalarVariable>
+    <ScalarVariable name="strut.chamber_1_can_empty" valueReference="520" causality="output" variability="discrete" initial="calculated"
+      description="True for a compressible-fluid design whose compression stop lies beyond the static volume of hydraulic chamber I, A_p d_1 &gt;= V_1 (eq. 2.18; V_I = V_1 - A_p s, eqs. 2.43-2.46; note N4): the chamber can empty, outside the model's domain, before the stop engages; always false with the incompressible fluid; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="strut.chamber_2_can_empty" valueReference="521" causality="output" variability="discrete" initial="calculated"
+      description="True for a compressible-fluid design whose rebound stop lies beyond the static volume of hydraulic chamber II, A_p d_2 &gt;= V_2 (eq. 2.18; V_II = V_2 + A_fp z_fp, eqs. 2.47-2.49; note N4): the chamber can empty before the stop engages; always false with the incompressible fluid; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="strut.rk4_beyond_stability" valueReference="522" causality="output" variability="discrete" initial="calculated"
+      description="True when the compressible strut is integrated with solver.method = rk4 and a step solver.h_rk4 above its explicit stability limit min(2.785/lambda, 2.828/omega): lambda = beta G (1/V_1 + 1/V_2) the laminar pressure equalisation through the orifice (G = n C_d A_o sqrt(2/rho)/sqrt(dp_laminar), eq. 2.42, note N5), omega = sqrt(beta A_fp^2/(V_2 M_fp)) the floating piston on the oil: the chamber pressures chatter near flow reversals and results can be wrong by percents; always false with the incompressible fluid or the adaptive method; constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
 
     <!-- Strut force element -->
     <ScalarVariable name="F_static" valueReference="301" causality="parameter" variability="fixed"

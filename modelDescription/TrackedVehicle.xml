@@ -870,6 +870,107 @@
       <Boolean/>
       <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
     </ScalarVariable>
+    <!-- Design conditions of the strut at each hydropneumatic station (constant over the run; the warnings at initialization) -->
+    <ScalarVariable name="station[1].stop_beyond_gas" valueReference="610" causality="output" variability="discrete" initial="calculated"
+      description="True when station 1 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].stop_beyond_gas" valueReference="611" causality="output" variability="discrete" initial="calculated"
+      description="True when station 2 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].stop_beyond_gas" valueReference="612" causality="output" variability="discrete" initial="calculated"
+      description="True when station 3 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].stop_beyond_gas" valueReference="613" causality="output" variability="discrete" initial="calculated"
+      description="True when station 4 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].stop_beyond_gas" valueReference="614" causality="output" variability="discrete" initial="calculated"
+      description="True when station 5 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].precharge_above_static" valueReference="615" causality="output" variability="discrete" initial="calculated"
+      description="True when station 1 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].precharge_above_static" valueReference="616" causality="output" variability="discrete" initial="calculated"
+      description="True when station 2 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].precharge_above_static" valueReference="617" causality="output" variability="discrete" initial="calculated"
+      description="True when station 3 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].precharge_above_static" valueReference="618" causality="output" variability="discrete" initial="calculated"
+      description="True when station 4 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].precharge_above_static" valueReference="619" causality="output" variability="discrete" initial="calculated"
+      description="True when station 5 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].chamber_1_can_empty" valueReference="620" causality="output" variability="discrete" initial="calculated"
+      description="True when station 1 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].chamber_1_can_empty" valueReference="621" causality="output" variability="discrete" initial="calculated"
+      description="True when station 2 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].chamber_1_can_empty" valueReference="622" causality="output" variability="discrete" initial="calculated"
+      description="True when station 3 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].chamber_1_can_empty" valueReference="623" causality="output" variability="discrete" initial="calculated"
+      description="True when station 4 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].chamber_1_can_empty" valueReference="624" causality="output" variability="discrete" initial="calculated"
+      description="True when station 5 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[1].chamber_2_can_empty" valueReference="625" causality="output" variability="discrete" initial="calculated"
+      description="True when station 1 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[2].chamber_2_can_empty" valueReference="626" causality="output" variability="discrete" initial="calculated"
+      description="True when station 2 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[3].chamber_2_can_empty" valueReference="627" causality="output" variability="discrete" initial="calculated"
+      description="True when station 3 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[4].chamber_2_can_empty" valueReference="628" causality="output" variability="discrete" initial="calculated"
+      description="True when station 4 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="station[5].chamber_2_can_empty" valueReference="629" causality="output" variability="discrete" initial="calculated"
+      description="True when station 5 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
+      <Boolean/>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
     <!-- Rates for controllers and the driver (docs/vehicle-model.md "Driver and mount kinematics") -->
     <ScalarVariable name="station[1].v" valueReference="575" causality="output" variability="continuous" initial="calculated"
       description="Compression rate of station 1 along its shock axis, d/dt station[1].s (eqs. 4.6, 4.7, A.26), positive when the mounts close">

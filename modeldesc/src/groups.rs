@@ -140,6 +140,9 @@ pub static GROUPS: &[Group] = &[
             boolean("cavitation"),
             boolean("stop_beyond_gas"),
             boolean("precharge_above_static"),
+            boolean("chamber_1_can_empty"),
+            boolean("chamber_2_can_empty"),
+            boolean("rk4_beyond_stability"),
         ],
     },
     Group {

@@ -276,7 +276,9 @@ impl Model for Isolator {
             return;
         };
         let design = self.iso.strut.design_flags();
-        groups::strut::write_outputs(&gen::groups::STRUT_OUTPUTS, values, &o.strut, o.s, o.v, design);
+        let rk4 =
+            self.iso.is_compressible() && crate::models::strut::rk4_beyond_stability(&self.iso.strut, &self.settings);
+        groups::strut::write_outputs(&gen::groups::STRUT_OUTPUTS, values, &o.strut, o.s, o.v, design, rk4);
         values.booleans[gen::boolean::EXCITATION_BEYOND_TRAVEL] = self.beyond_travel;
         let v = &mut values.reals;
         v[r::Z_P] = o.z_p;

@@ -85,12 +85,20 @@ pub(crate) fn get_solver<const N: usize>(r: &mut state_bytes::Reader<'_>) -> Res
     SolverState::from_f64s(&v).ok_or_else(|| ModelError::error("serialized FMU state is corrupted (integrator state)"))
 }
 
+/// The compressible strut integrated by RK4 with a step beyond its explicit stability limit,
+/// h_rk4 > [`StrutPhysics::rk4_stability_limit`] (the `strut.rk4_beyond_stability` output).
+pub(crate) fn rk4_beyond_stability(strut: &StrutPhysics, settings: &Settings) -> bool {
+    strut.params.fluid == Fluid::Compressible
+        && settings.method == Method::Rk4
+        && settings.h_rk4 > strut.rk4_stability_limit()
+}
+
 /// RK4 with a step beyond the compressible strut's stability limit makes the chamber pressures
 /// chatter near flow reversals (the instability is bounded by the turbulent law, so it does not
 /// diverge but is wrong): say so up front.
 pub(crate) fn warn_rk4_stability(strut: &StrutPhysics, settings: &Settings, log: &mut dyn Log) {
     let limit = strut.rk4_stability_limit();
-    if settings.method == Method::Rk4 && settings.h_rk4 > limit {
+    if rk4_beyond_stability(strut, settings) {
         log.warning(&format!(
             "solver.method = rk4 with solver.h_rk4 = {} s exceeds the explicit stability limit {limit:.3e} s of the \
              compressible strut (pressure equalisation through the laminar orifice): the chamber pressures will \
@@ -218,7 +226,8 @@ impl Strut {
 
     fn write_outputs(&self, values: &mut Values, o: &StrutOutputs, u: [f64; 3]) {
         let design = self.strut.design_flags();
-        groups::strut::write_outputs(&gen::groups::STRUT_OUTPUTS, values, o, u[0], u[1], design);
+        let rk4 = rk4_beyond_stability(&self.strut, &self.settings);
+        groups::strut::write_outputs(&gen::groups::STRUT_OUTPUTS, values, o, u[0], u[1], design, rk4);
         values.reals[gen::real::F_DYN] = o.f - self.strut.f_static();
     }
 }

@@ -256,6 +256,15 @@ pub struct DesignFlags {
     /// Precharge above the static gas pressure, P_g1 > P3φ (eq. 2.5): the real strut would rest
     /// on its rebound stop; the model follows eq. 2.7.
     pub precharge_above_static: bool,
+    /// Compressible fluid: the compression stop lies beyond the static volume of chamber I,
+    /// A_p d_1 ≥ V_1 (eq. 2.18; V_I = V_1 − A_p s, eqs. 2.43–2.46; N4): the chamber can empty
+    /// (volume ≤ 0, outside the model's domain) before the stop engages. False for the
+    /// incompressible fluid.
+    pub chamber_1_can_empty: bool,
+    /// Compressible fluid: the rebound stop lies beyond the static volume of chamber II,
+    /// A_p d_2 ≥ V_2 (eq. 2.18; V_II = V_2 + A_fp z_fp with A_fp z_fp ≈ A_p s, eqs. 2.47–2.49;
+    /// N4). False for the incompressible fluid.
+    pub chamber_2_can_empty: bool,
 }
 
 /// A strut with validated parameters at its static state under a given static load.
@@ -303,6 +312,8 @@ impl Strut {
         DesignFlags {
             stop_beyond_gas: p.a_p * p.d_1 >= self.stat.v_3phi,
             precharge_above_static: p.p_g1 > self.stat.p_3phi,
+            chamber_1_can_empty: p.fluid == Fluid::Compressible && p.a_p * p.d_1 >= p.v_1,
+            chamber_2_can_empty: p.fluid == Fluid::Compressible && p.a_p * p.d_2 >= p.v_2,
         }
     }
 
@@ -323,21 +334,19 @@ impl Strut {
                 p.p_g1, self.stat.p_3phi, self.stat.f_static, self.stat.v_3phi, p.v_g1, self.stat.z_s1
             ));
         }
-        if p.fluid == Fluid::Compressible {
-            if p.a_p * p.d_1 >= p.v_1 {
-                w.push(format!(
-                    "chamber I can empty before the compression stop: A_p*d_1 = {:.6e} m3 >= V_1 = {} m3",
-                    p.a_p * p.d_1,
-                    p.v_1
-                ));
-            }
-            if p.a_p * p.d_2 >= p.v_2 {
-                w.push(format!(
-                    "chamber II can empty before the rebound stop: A_p*d_2 = {:.6e} m3 >= V_2 = {} m3",
-                    p.a_p * p.d_2,
-                    p.v_2
-                ));
-            }
+        if flags.chamber_1_can_empty {
+            w.push(format!(
+                "chamber I can empty before the compression stop: A_p*d_1 = {:.6e} m3 >= V_1 = {} m3",
+                p.a_p * p.d_1,
+                p.v_1
+            ));
+        }
+        if flags.chamber_2_can_empty {
+            w.push(format!(
+                "chamber II can empty before the rebound stop: A_p*d_2 = {:.6e} m3 >= V_2 = {} m3",
+                p.a_p * p.d_2,
+                p.v_2
+            ));
         }
         w
     }

@@ -74,7 +74,8 @@ pub fn param_error(info: &ModelInfo, slots: &StrutParamSlots, e: &ParamError, ot
 }
 
 /// Write the `strut.*` outputs: the strut's state `o` at compression `s` (m) and rate `v` (m/s),
-/// and its design's validity conditions `design` (constant over a run).
+/// its design's validity conditions `design` and whether the fixed-step solver is beyond the
+/// compressible strut's stability limit, `rk4_beyond_stability` (both constant over a run).
 pub fn write_outputs(
     slots: &StrutOutputSlots,
     values: &mut Values,
@@ -82,6 +83,7 @@ pub fn write_outputs(
     s: f64,
     v: f64,
     design: DesignFlags,
+    rk4_beyond_stability: bool,
 ) {
     let r = &mut values.reals;
     r[slots.p_gas] = o.p_gas;
@@ -101,6 +103,9 @@ pub fn write_outputs(
     b[slots.cavitation] = o.cavitation;
     b[slots.stop_beyond_gas] = design.stop_beyond_gas;
     b[slots.precharge_above_static] = design.precharge_above_static;
+    b[slots.chamber_1_can_empty] = design.chamber_1_can_empty;
+    b[slots.chamber_2_can_empty] = design.chamber_2_can_empty;
+    b[slots.rk4_beyond_stability] = rk4_beyond_stability;
 }
 
 /// The `strut.*` real output at reals slot `slot`, if it is one: from `o`, `s`, `v` as

@@ -4,7 +4,8 @@
 use super::gen::{boolean, real};
 use super::{Evaluation, Vehicle, THETA_WARN};
 use crate::model::{Causality, Log, Values, VarInfo, VarType};
-use crate::physics::vehicle::dynamics::N_MECH;
+use crate::physics::strut::DesignFlags;
+use crate::physics::vehicle::dynamics::{StationModel, N_MECH};
 use crate::physics::vehicle::geometry::{yw, N_DOF, N_STATIONS, PHI, YH};
 use crate::physics::vehicle::ode::N_MAX;
 use crate::physics::vehicle::StationDomainError;
@@ -102,6 +103,17 @@ impl Vehicle {
             r[real::STATION_Q_ORIFICE[i]] = o.q_orifice;
             values.booleans[boolean::STATION_CAVITATION[i]] = o.cavitation;
             values.booleans[boolean::STATION_LARGE_ANGLE[i]] = st[i].theta.abs() > THETA_WARN;
+            // The design conditions of the strut at a hydropneumatic station (constant over the
+            // run, the warnings at initialization); none at a torsion-bar station.
+            let design = match &self.phys.stations[i] {
+                StationModel::Hydropneumatic(hp, _) => hp.strut.design_flags(),
+                StationModel::Conventional(_) => DesignFlags::default(),
+            };
+            let b = &mut values.booleans;
+            b[boolean::STATION_STOP_BEYOND_GAS[i]] = design.stop_beyond_gas;
+            b[boolean::STATION_PRECHARGE_ABOVE_STATIC[i]] = design.precharge_above_static;
+            b[boolean::STATION_CHAMBER_1_CAN_EMPTY[i]] = design.chamber_1_can_empty;
+            b[boolean::STATION_CHAMBER_2_CAN_EMPTY[i]] = design.chamber_2_can_empty;
         }
     }
 
