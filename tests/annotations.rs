@@ -108,3 +108,65 @@ fn broken_feedthrough_declarations_are_refused() {
         &["`kind`", "only for outputs"],
     );
 }
+
+/// A second parameter beside `kind` (index 1): `gain` (index 7), for the `parameters` lists.
+fn with_gain(feedthrough_of_x: &str) -> String {
+    with(
+        r#"<Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="z""#,
+        &format!(
+            r#"<Annotations><Tool name="hydropneumatic">{feedthrough_of_x}</Tool></Annotations>
+    </ScalarVariable>
+    <ScalarVariable name="z""#
+        ),
+    )
+    .replace(
+        "  </ModelVariables>",
+        r#"    <ScalarVariable name="gain" valueReference="7" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
+  </ModelVariables>"#,
+    )
+}
+
+#[test]
+fn initial_unknowns_depend_on_the_declared_parameters_only() {
+    let initial_of = |text: &str| {
+        let g = run(text).unwrap();
+        let xml = &g.model_description;
+        xml[xml.find("<InitialUnknowns>").unwrap()..xml.find("</InitialUnknowns>").unwrap()].to_string()
+    };
+    // x declares gain only: its initial value depends on index 7, not on kind (1).
+    let initial = initial_of(&with_gain(r#"<Feedthrough inputs="" parameters="gain"/>"#));
+    assert!(initial.contains(r#"<Unknown index="5" dependencies="7"/>"#), "{initial}");
+    // y declares none: every parameter, besides its inputs.
+    assert!(initial.contains(r#"<Unknown index="4" dependencies="1 2 3 7"/>"#), "{initial}");
+    // An empty list: no parameter; initialization inputs and parameters combine, ascending.
+    let initial = initial_of(&with_gain(r#"<Feedthrough inputs="" parameters=""/>"#));
+    assert!(initial.contains(r#"<Unknown index="5" dependencies=""/>"#), "{initial}");
+    let initial = initial_of(&with_gain(r#"<Feedthrough inputs="" initialization="w" parameters="gain kind"/>"#));
+    assert!(initial.contains(r#"<Unknown index="5" dependencies="1 3 7"/>"#), "{initial}");
+    // Wildcards: `*` matches any run, here both parameters and nothing else.
+    let initial = initial_of(&with_gain(r#"<Feedthrough inputs="" parameters="*i*"/>"#));
+    assert!(initial.contains(r#"<Unknown index="5" dependencies="1 7"/>"#), "{initial}");
+    // The Outputs list is unchanged by `parameters` (they are not knowns at communication points).
+    let g = run(&with_gain(r#"<Feedthrough inputs="" parameters="gain"/>"#)).unwrap();
+    let xml = &g.model_description;
+    let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
+    assert!(outputs.contains(r#"<Unknown index="5" dependencies=""/>"#), "{outputs}");
+}
+
+#[test]
+fn broken_parameter_declarations_are_refused() {
+    refused(&with_gain(r#"<Feedthrough inputs="" parameters="gains"/>"#), &["`x`", "`gains` matches no variable"]);
+    refused(&with_gain(r#"<Feedthrough inputs="" parameters="u"/>"#), &["`x`", "`u`", "is not a parameter"]);
+    refused(&with_gain(r#"<Feedthrough inputs="" parameters="gain g*"/>"#), &["`x`", "`gain` is listed twice"]);
+}
+
+#[test]
+fn wildcards_match_runs_of_characters() {
+    use hydropneumatic_modeldesc::annotations::wildcard_match as m;
+    assert!(m("station[*].L", "station[3].L") && !m("station[*].L", "station[3].L_s"));
+    assert!(m("terrain.*", "terrain.kind") && !m("terrain.*", "strut.kind"));
+    assert!(m("*", "") && m("a*b*c", "abc") && m("a*b*c", "a_b_b_c") && !m("a*b*c", "a_c"));
+    assert!(m("exact", "exact") && !m("exact", "exactly") && !m("ab*ba", "aba"));
+}

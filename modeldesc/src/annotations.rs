@@ -12,9 +12,14 @@
 //!   it depends on directly (set at a communication point, read without a step), the
 //!   `dependencies` of ModelStructure/Outputs. `inputs=""` declares none. `initialization="…"`
 //!   names the inputs it depends on during initialization mode when they differ (a model that
-//!   computes its initial state from an input); it defaults to `inputs`. On a
-//!   calculatedParameter only `initialization` counts. Without the annotation an unknown gets no
-//!   `dependencies` (FMI: "depends on every known"). The generator checks every name is an input.
+//!   computes its initial state from an input); it defaults to `inputs`. `parameters="…"` names
+//!   the parameters it depends on during initialization mode (FMI 2.0 §2.2.8: the knowns of
+//!   InitialUnknowns are the inputs and the variables with initial="exact", here the
+//!   parameters); a name may hold `*` wildcards (`station[*].L`, `terrain.*`), each matching
+//!   at least one parameter. Without `parameters` an initial unknown depends on every
+//!   parameter. On a calculatedParameter only `initialization` and `parameters` count. Without
+//!   the annotation an unknown gets no `dependencies` (FMI: "depends on every known"). The
+//!   generator checks every name is an input (a parameter for `parameters`).
 
 use super::{Causality, EnumType, VarType, Variable};
 use serde::Deserialize;
@@ -55,6 +60,8 @@ pub struct FeedthroughDecl {
     pub inputs: String,
     #[serde(rename = "@initialization")]
     pub initialization: Option<String>,
+    #[serde(rename = "@parameters")]
+    pub parameters: Option<String>,
 }
 
 /// What the annotations resolve to.
@@ -65,6 +72,9 @@ pub struct Resolved {
     /// Unknown index (1-based, document order) → indices of the inputs it depends on directly,
     /// ascending: (after a step, during initialization mode).
     pub feedthrough: BTreeMap<usize, (Vec<usize>, Vec<usize>)>,
+    /// Unknown index → indices of the parameters its initial value depends on, ascending (the
+    /// `parameters` of its `<Feedthrough>`; absent: every parameter).
+    pub initial_parameters: BTreeMap<usize, Vec<usize>>,
 }
 
 /// The item list as the description of a mode selector must state it: `codes: a = 1, b = 2`.
@@ -118,6 +128,9 @@ pub fn check(
                     None => step.clone(),
                 };
                 r.feedthrough.insert(v.index, (step, init));
+                if let Some(list) = &f.parameters {
+                    r.initial_parameters.insert(v.index, parameter_indices(&what, list, variables, p));
+                }
             }
         }
     }
@@ -139,6 +152,48 @@ fn input_indices(what: &str, list: &str, by_name: &BTreeMap<&str, &Variable>, p:
     }
     deps.sort_unstable();
     deps
+}
+
+/// The indices (ascending) of the parameters named in the space-separated `list`, each name a
+/// parameter or a pattern with `*` wildcards that matches at least one.
+fn parameter_indices(what: &str, list: &str, variables: &[Variable], p: &mut Vec<String>) -> Vec<usize> {
+    let mut deps: Vec<usize> = Vec::new();
+    for pattern in list.split_whitespace() {
+        let matched: Vec<&Variable> = variables.iter().filter(|v| wildcard_match(pattern, &v.name)).collect();
+        if matched.is_empty() {
+            p.push(format!("{what}: initialization parameter `{pattern}` matches no variable"));
+        }
+        for v in matched {
+            if v.causality != Causality::Parameter {
+                p.push(format!(
+                    "{what}: initialization parameter `{}` (from `{pattern}`) is not a parameter (causality {:?})",
+                    v.name, v.causality
+                ));
+            } else if deps.contains(&v.index) {
+                p.push(format!("{what}: initialization parameter `{}` is listed twice", v.name));
+            } else {
+                deps.push(v.index);
+            }
+        }
+    }
+    deps.sort_unstable();
+    deps
+}
+
+/// `name` matches `pattern`, in which each `*` stands for any run of characters (none too).
+pub fn wildcard_match(pattern: &str, name: &str) -> bool {
+    let mut parts = pattern.split('*');
+    let first = parts.next().unwrap_or("");
+    let Some(mut rest) = name.strip_prefix(first) else { return false };
+    let parts: Vec<&str> = parts.collect();
+    let Some((last, middle)) = parts.split_last() else { return rest.is_empty() };
+    for part in middle {
+        match rest.find(part) {
+            Some(at) => rest = &rest[at + part.len()..],
+            None => return false,
+        }
+    }
+    rest.len() >= last.len() && rest.ends_with(last)
 }
 
 /// A mode selector: an Integer parameter whose range is exactly the contiguous item codes of
@@ -182,13 +237,17 @@ fn check_items<'e>(
 }
 
 /// ` dependencies="…"` of a ModelStructure `<Unknown>`: for an output, its declared inputs; for
-/// an initial unknown, its inputs during initialization and every parameter (all are exact; the
-/// initial state is computed from them). Variables without a declaration get no attribute.
+/// an initial unknown, its inputs during initialization and its declared parameters (every
+/// parameter when it declares none: all are exact, the initial state is computed from them).
+/// Variables without a declaration get no attribute.
 pub fn dependencies(r: &Resolved, variables: &[Variable], v: &Variable, initial: bool) -> String {
     let Some((step, init)) = r.feedthrough.get(&v.index) else { return String::new() };
     let mut deps = if initial { init.clone() } else { step.clone() };
     if initial {
-        deps.extend(variables.iter().filter(|k| k.causality == Causality::Parameter).map(|k| k.index));
+        match r.initial_parameters.get(&v.index) {
+            Some(params) => deps.extend(params),
+            None => deps.extend(variables.iter().filter(|k| k.causality == Causality::Parameter).map(|k| k.index)),
+        }
         deps.sort_unstable();
     }
     let list: Vec<String> = deps.iter().map(|i| i.to_string()).collect();
