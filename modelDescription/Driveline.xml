@@ -160,37 +160,37 @@
     <ScalarVariable name="v_x" valueReference="501" causality="output" variability="continuous" initial="calculated"
       description="Forward speed: connect to TrackedVehicle v_x">
       <Real unit="m/s" displayUnit="km/h"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="v_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="502" causality="output" variability="continuous" initial="calculated"
       description="Distance travelled from the start">
       <Real unit="m"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a_x" valueReference="503" causality="output" variability="continuous" initial="calculated"
       description="Forward acceleration dv_x/dt = (F_tractive - F_resistance)/M">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="throttle_command"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="throttle_command" parameters="F_max M grade mode v_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="F_tractive" valueReference="504" causality="output" variability="continuous" initial="calculated"
       description="F_t: tractive force, throttle min(F_max, P_max/max(|v_x|, v_eps))">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="throttle_command"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="throttle_command" parameters="F_max mode"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="F_resistance" valueReference="505" causality="output" variability="continuous" initial="calculated"
       description="Sum of the rolling resistance, grade resistance and aerodynamic drag">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="grade v_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="throttle" valueReference="506" causality="output" variability="continuous" initial="calculated"
       description="Applied throttle in [-1, 1]: the clamped input, or the speed controller's command">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="throttle_command"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="throttle_command" parameters="mode"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v_ref" valueReference="507" causality="output" variability="continuous" initial="calculated"
       description="Reference speed of the schedule (mode = speed_control; equal to v_x in mode throttle_input)">
       <Real unit="m/s" displayUnit="km/h"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="v_0"/></Tool></Annotations>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>

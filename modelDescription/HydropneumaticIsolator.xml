@@ -200,97 +200,97 @@
     <ScalarVariable name="strut.p_gas" valueReference="101" causality="output" variability="continuous" initial="calculated"
       description="P_gas: absolute gas pressure in chamber III, polytropic law (eqs. 2.30-2.33)">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.fluid strut.gamma"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.p_1" valueReference="102" causality="output" variability="continuous" initial="calculated"
       description="P_1: absolute fluid pressure in chamber I, above the main piston (eqs. 2.23, 2.44)">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_o strut.A_p strut.C_d strut.F_cf strut.F_f strut.K_s strut.M_fp strut.P_at strut.P_g1 strut.V_g1 strut.alpha strut.d_1 strut.d_2 strut.dv_p strut.fluid strut.gamma strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.p_2" valueReference="103" causality="output" variability="continuous" initial="calculated"
       description="P_2: absolute fluid pressure in chamber II, beside the floating piston (eqs. 2.26, 2.47)">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_o strut.A_p strut.C_d strut.F_cf strut.F_f strut.K_s strut.M_fp strut.P_at strut.P_g1 strut.V_g1 strut.alpha strut.d_1 strut.d_2 strut.dv_p strut.fluid strut.gamma strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.Q_orifice" valueReference="104" causality="output" variability="continuous" initial="calculated"
       description="Q: volume flow through the damper-plate orifices, positive from chamber I to chamber II (eqs. 2.20, 2.42)">
       <Real unit="m3/s" displayUnit="l/min"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_p strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.V_gas" valueReference="105" causality="output" variability="continuous" initial="calculated"
       description="V_gas: gas volume in chamber III (eqs. 2.30-2.32)">
       <Real unit="m3" displayUnit="l"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.fluid strut.gamma"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.z_fp" valueReference="106" causality="output" variability="continuous" initial="calculated"
       description="z_fp: floating piston travel relative to the cylinder from its static position, positive compressing the gas (eqs. 2.25, 2.41)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.alpha strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.F" valueReference="107" causality="output" variability="continuous" initial="calculated"
       description="F: total strut force including the static load, positive pushing the mounts apart: gas spring, orifice damping, seal friction, bump stops and floating-piston inertia (eqs. 2.15, 2.36, 2.40)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_o strut.A_p strut.C_d strut.F_cf strut.F_f strut.K_s strut.M_fp strut.P_at strut.P_g1 strut.V_g1 strut.alpha strut.d_1 strut.d_2 strut.dv_p strut.fluid strut.gamma strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.F_spring" valueReference="108" causality="output" variability="continuous" initial="calculated"
       description="Gas spring force A_p (P_gas - P_at), including the static load (eqs. 2.30-2.33)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.fluid strut.gamma"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.F_damping" valueReference="109" causality="output" variability="continuous" initial="calculated"
       description="Orifice damping force from the pressure drop across the damper plate (eqs. 2.20-2.23, 3.9)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_o strut.A_p strut.C_d strut.fluid strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.F_friction" valueReference="110" causality="output" variability="continuous" initial="calculated"
       description="Seal friction force of the pistons, Coulomb with viscous band (eqs. 2.16, 2.17)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.kind spring strut.F_cf strut.F_f strut.alpha strut.dv_p"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.F_bumpstop" valueReference="111" causality="output" variability="continuous" initial="calculated"
       description="F_s: elastic bump stop force, zero between the stops (eq. 2.18)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="excitation.kind strut.K_s strut.d_1 strut.d_2"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.s" valueReference="112" causality="output" variability="continuous" initial="calculated"
       description="Strut compression from static equilibrium, positive when the strut shortens">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.v" valueReference="113" causality="output" variability="continuous" initial="calculated"
       description="Strut compression rate, positive when the strut shortens">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.cavitation" valueReference="114" causality="output" variability="discrete" initial="calculated"
       description="True while the absolute pressure of a hydraulic chamber is below zero: the result is outside the thesis model's physical validity (note N21)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_o strut.A_p strut.C_d strut.F_cf strut.F_f strut.K_s strut.M_fp strut.P_at strut.P_g1 strut.V_g1 strut.alpha strut.d_1 strut.d_2 strut.dv_p strut.fluid strut.gamma strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.stop_beyond_gas" valueReference="115" causality="output" variability="discrete" initial="calculated"
       description="True for a design whose compression stop lies beyond the static gas column, A_p d_1 &gt;= V3phi (eqs. 2.7, 2.18): the gas, not the stop, limits compression; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="M strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.d_1 strut.gamma"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.precharge_above_static" valueReference="116" causality="output" variability="discrete" initial="calculated"
       description="True for a precharge above the static gas pressure, P_g1 &gt; P3phi (eq. 2.5): a real strut would rest on its rebound stop, the model follows eq. 2.7; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="M strut.A_p strut.P_at strut.P_g1"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.chamber_1_can_empty" valueReference="520" causality="output" variability="discrete" initial="calculated"
       description="True for a compressible-fluid design whose compression stop lies beyond the static volume of hydraulic chamber I, A_p d_1 &gt;= V_1 (eq. 2.18; V_I = V_1 - A_p s, eqs. 2.43-2.46; note N4): the chamber can empty, outside the model's domain, before the stop engages; always false with the incompressible fluid; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="strut.A_p strut.V_1 strut.d_1 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.chamber_2_can_empty" valueReference="521" causality="output" variability="discrete" initial="calculated"
       description="True for a compressible-fluid design whose rebound stop lies beyond the static volume of hydraulic chamber II, A_p d_2 &gt;= V_2 (eq. 2.18; V_II = V_2 + A_fp z_fp, eqs. 2.47-2.49; note N4): the chamber can empty before the stop engages; always false with the incompressible fluid; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="strut.A_p strut.V_2 strut.d_2 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="strut.rk4_beyond_stability" valueReference="522" causality="output" variability="discrete" initial="calculated"
       description="True when the compressible strut is integrated with solver.method = rk4 and a step solver.h_rk4 above its explicit stability limit min(2.785/lambda, 2.828/omega): lambda = beta G (1/V_1 + 1/V_2) the laminar pressure equalisation through the orifice (G = n C_d A_o sqrt(2/rho)/sqrt(dp_laminar), eq. 2.42, note N5), omega = sqrt(beta A_fp^2/(V_2 M_fp)) the floating piston on the oil: the chamber pressures chatter near flow reversals and results can be wrong by percents; always false with the incompressible fluid or the adaptive method; constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="solver.h_rk4 solver.method spring strut.A_o strut.A_p strut.C_d strut.M_fp strut.V_1 strut.V_2 strut.alpha strut.beta strut.dp_laminar strut.fluid strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
 
     <!-- Isolator rig -->
@@ -343,37 +343,37 @@
     <ScalarVariable name="z_p" valueReference="501" causality="output" variability="continuous" initial="calculated"
       description="z_p: displacement of the isolator mass from static equilibrium, upward positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v_p" valueReference="502" causality="output" variability="continuous" initial="calculated"
       description="Velocity of the isolator mass, upward positive">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a_p" valueReference="503" causality="output" variability="continuous" initial="calculated"
       description="Acceleration of the isolator mass, upward positive (eq. 2.38)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o v_o a_o" parameters="M excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0 spring strut.A_o strut.A_p strut.C_d strut.F_cf strut.F_f strut.K_s strut.M_fp strut.P_at strut.P_g1 strut.V_g1 strut.alpha strut.d_1 strut.d_2 strut.dv_p strut.fluid strut.gamma strut.n_orifices strut.rho"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="z_base" valueReference="504" causality="output" variability="continuous" initial="calculated"
       description="Base displacement actually applied (excitation or input z_o), upward positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v_base" valueReference="505" causality="output" variability="continuous" initial="calculated"
       description="Base velocity actually applied">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a_base" valueReference="506" causality="output" variability="continuous" initial="calculated"
       description="Base acceleration actually applied">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="a_o" parameters="excitation.Z excitation.f excitation.kind excitation.nu excitation.omega_o excitation.t_0"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="excitation.beyond_travel" valueReference="507" causality="output" variability="discrete" initial="calculated"
       description="True when the analytic excitation's amplitude exceeds the strut's travel between its stops, |excitation.Z| &gt; strut.d_1 + strut.d_2 (eq. 2.18): the strut cannot follow it and the response is set by the bump stops, outside the model's validity; a condition of the parameters, constant over the run (also a warning at initialization); false for excitation.kind = input">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="excitation.Z excitation.kind strut.d_1 strut.d_2"/></Tool></Annotations>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>

@@ -176,52 +176,52 @@
     <ScalarVariable name="y_R[1]" valueReference="501" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation at contact point 1 (connects to TrackedVehicle's input y_R[1]; its output derivative is the rate at the current speed)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[1] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="y_R[2]" valueReference="502" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation at contact point 2 (connects to TrackedVehicle's input y_R[2]; its output derivative is the rate at the current speed)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[2] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="y_R[3]" valueReference="503" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation at contact point 3 (connects to TrackedVehicle's input y_R[3]; its output derivative is the rate at the current speed)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[3] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="y_R[4]" valueReference="504" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation at contact point 4 (connects to TrackedVehicle's input y_R[4]; its output derivative is the rate at the current speed)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[4] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="y_R[5]" valueReference="505" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation at contact point 5 (connects to TrackedVehicle's input y_R[5]; its output derivative is the rate at the current speed)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[5] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="dy_R[1]" valueReference="511" causality="output" variability="continuous" initial="calculated"
       description="Slope dy/dx of the terrain at contact point 1 (0 for the harmonic terrain, a function of time, not of the distance)">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[1] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="dy_R[2]" valueReference="512" causality="output" variability="continuous" initial="calculated"
       description="Slope dy/dx of the terrain at contact point 2 (0 for the harmonic terrain, a function of time, not of the distance)">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[2] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="dy_R[3]" valueReference="513" causality="output" variability="continuous" initial="calculated"
       description="Slope dy/dx of the terrain at contact point 3 (0 for the harmonic terrain, a function of time, not of the distance)">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[3] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="dy_R[4]" valueReference="514" causality="output" variability="continuous" initial="calculated"
       description="Slope dy/dx of the terrain at contact point 4 (0 for the harmonic terrain, a function of time, not of the distance)">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[4] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="dy_R[5]" valueReference="515" causality="output" variability="continuous" initial="calculated"
       description="Slope dy/dx of the terrain at contact point 5 (0 for the harmonic terrain, a function of time, not of the distance)">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="x" parameters="offset[5] terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start x_source"/></Tool></Annotations>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>

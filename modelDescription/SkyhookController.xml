@@ -162,52 +162,52 @@
     <ScalarVariable name="station[1].u_orifice" valueReference="501" causality="output" variability="continuous" initial="calculated"
       description="Orifice-area factor commanded to station 1 (TrackedVehicle station[1].u_orifice): effective orifice area u strut.A_o, in [u_min, u_max]; 1 when passive">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[1].v station[1].v_mount wheel[1].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[1].v station[1].v_mount wheel[1].v" parameters="C_v alpha c_gnd c_sky mode u_min variant"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].u_orifice" valueReference="502" causality="output" variability="continuous" initial="calculated"
       description="Orifice-area factor commanded to station 2 (TrackedVehicle station[2].u_orifice): effective orifice area u strut.A_o, in [u_min, u_max]; 1 when passive">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[2].v station[2].v_mount wheel[2].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[2].v station[2].v_mount wheel[2].v" parameters="C_v alpha c_gnd c_sky mode u_min variant"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].u_orifice" valueReference="503" causality="output" variability="continuous" initial="calculated"
       description="Orifice-area factor commanded to station 3 (TrackedVehicle station[3].u_orifice): effective orifice area u strut.A_o, in [u_min, u_max]; 1 when passive">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[3].v station[3].v_mount wheel[3].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[3].v station[3].v_mount wheel[3].v" parameters="C_v alpha c_gnd c_sky mode u_min variant"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].u_orifice" valueReference="504" causality="output" variability="continuous" initial="calculated"
       description="Orifice-area factor commanded to station 4 (TrackedVehicle station[4].u_orifice): effective orifice area u strut.A_o, in [u_min, u_max]; 1 when passive">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[4].v station[4].v_mount wheel[4].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[4].v station[4].v_mount wheel[4].v" parameters="C_v alpha c_gnd c_sky mode u_min variant"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].u_orifice" valueReference="505" causality="output" variability="continuous" initial="calculated"
       description="Orifice-area factor commanded to station 5 (TrackedVehicle station[5].u_orifice): effective orifice area u strut.A_o, in [u_min, u_max]; 1 when passive">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[5].v station[5].v_mount wheel[5].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[5].v station[5].v_mount wheel[5].v" parameters="C_v alpha c_gnd c_sky mode u_min variant"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].F_request" valueReference="506" causality="output" variability="continuous" initial="calculated"
       description="Damping force the law requests at station 1 along the strut axis (0 when passive or when the law requests none)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[1].v station[1].v_mount wheel[1].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[1].v station[1].v_mount wheel[1].v" parameters="alpha c_gnd c_sky mode"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].F_request" valueReference="507" causality="output" variability="continuous" initial="calculated"
       description="Damping force the law requests at station 2 along the strut axis (0 when passive or when the law requests none)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[2].v station[2].v_mount wheel[2].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[2].v station[2].v_mount wheel[2].v" parameters="alpha c_gnd c_sky mode"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].F_request" valueReference="508" causality="output" variability="continuous" initial="calculated"
       description="Damping force the law requests at station 3 along the strut axis (0 when passive or when the law requests none)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[3].v station[3].v_mount wheel[3].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[3].v station[3].v_mount wheel[3].v" parameters="alpha c_gnd c_sky mode"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].F_request" valueReference="509" causality="output" variability="continuous" initial="calculated"
       description="Damping force the law requests at station 4 along the strut axis (0 when passive or when the law requests none)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[4].v station[4].v_mount wheel[4].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[4].v station[4].v_mount wheel[4].v" parameters="alpha c_gnd c_sky mode"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].F_request" valueReference="510" causality="output" variability="continuous" initial="calculated"
       description="Damping force the law requests at station 5 along the strut axis (0 when passive or when the law requests none)">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[5].v station[5].v_mount wheel[5].v"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="station[5].v station[5].v_mount wheel[5].v" parameters="alpha c_gnd c_sky mode"/></Tool></Annotations>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>

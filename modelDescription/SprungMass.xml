@@ -111,47 +111,47 @@
     <ScalarVariable name="z_p" valueReference="501" causality="output" variability="continuous" initial="calculated"
       description="z_p: displacement of the mass from static equilibrium, upward positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v_p" valueReference="502" causality="output" variability="continuous" initial="calculated"
       description="Velocity of the mass, upward positive">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a_p" valueReference="503" causality="output" variability="continuous" initial="calculated"
       description="Acceleration of the mass, upward positive: (F - M g)/M (eqs. 2.15, 2.38)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="F"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="F" parameters="M"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="z_base" valueReference="504" causality="output" variability="continuous" initial="calculated"
       description="Base displacement actually applied (excitation or input z_o), upward positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="excitation.kind"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v_base" valueReference="505" causality="output" variability="continuous" initial="calculated"
       description="Base velocity actually applied">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.kind"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a_base" valueReference="506" causality="output" variability="continuous" initial="calculated"
       description="Base acceleration actually applied">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="a_o" parameters="excitation.kind"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="s" valueReference="511" causality="output" variability="continuous" initial="calculated"
       description="Strut compression s = z_base - z_p, positive when the strut shortens (HydropneumaticStrut's input s)">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="z_o" parameters="excitation.kind"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v" valueReference="512" causality="output" variability="continuous" initial="calculated"
       description="Strut compression rate v = v_base - v_p (HydropneumaticStrut's input v)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="v_o" parameters="excitation.kind"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="513" causality="output" variability="continuous" initial="calculated"
       description="Strut compression acceleration a = a_base - a_p, depending directly on the input F (HydropneumaticStrut's input a: with its floating-piston inertia this closes an algebraic loop)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="F a_o"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="F a_o" parameters="M excitation.kind"/></Tool></Annotations>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>

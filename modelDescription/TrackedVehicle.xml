@@ -536,543 +536,543 @@
     <ScalarVariable name="y_h" valueReference="501" causality="output" variability="continuous" initial="calculated"
       description="Hull c.g. bounce from static equilibrium, up positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="v_h" valueReference="502" causality="output" variability="continuous" initial="calculated"
       description="Hull c.g. bounce velocity">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="a_h" valueReference="503" causality="output" variability="continuous" initial="calculated"
       description="Hull c.g. bounce acceleration">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]" parameters="arm.theta_o arm.zeta hull.H_cg hull.J_h hull.L_cg hull.M_h station[*].L strut.M_fp strut.fluid terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start track.K_p track.K_w wheel[*].m_w"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="phi_h" valueReference="504" causality="output" variability="continuous" initial="calculated"
       description="Hull pitch from static equilibrium, positive raising the front (sprocket end)">
       <Real unit="rad" displayUnit="deg"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="omega_h" valueReference="505" causality="output" variability="continuous" initial="calculated"
       description="Hull pitch rate">
       <Real unit="rad/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="alpha_h" valueReference="506" causality="output" variability="continuous" initial="calculated"
       description="Hull pitch acceleration">
       <Real unit="rad/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]" parameters="arm.theta_o arm.zeta hull.H_cg hull.J_h hull.L_cg hull.M_h station[*].L strut.M_fp strut.fluid terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start track.K_p track.K_w wheel[*].m_w"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="507" causality="output" variability="continuous" initial="calculated"
       description="Distance travelled since the start time, the integral of v_x">
       <Real unit="m"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <!-- Wheel outputs -->
     <ScalarVariable name="wheel[1].y" valueReference="510" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 1 bounce from static equilibrium, up positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[2].y" valueReference="511" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 2 bounce from static equilibrium, up positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].y" valueReference="512" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 3 bounce from static equilibrium, up positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[4].y" valueReference="513" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 4 bounce from static equilibrium, up positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[5].y" valueReference="514" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 5 bounce from static equilibrium, up positive">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[1].v" valueReference="515" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 1 bounce velocity">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[2].v" valueReference="516" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 2 bounce velocity">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].v" valueReference="517" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 3 bounce velocity">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[4].v" valueReference="518" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 4 bounce velocity">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[5].v" valueReference="519" causality="output" variability="continuous" initial="calculated"
       description="Road wheel 5 bounce velocity">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[1].y_R" valueReference="520" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation applied under road wheel 1">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1]" parameters="terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[2].y_R" valueReference="521" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation applied under road wheel 2">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[2]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[2]" parameters="station[1].L station[2].L terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[3].y_R" valueReference="522" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation applied under road wheel 3">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[3]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[3]" parameters="station[1].L station[3].L terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[4].y_R" valueReference="523" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation applied under road wheel 4">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[4]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[4]" parameters="station[1].L station[4].L terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="wheel[5].y_R" valueReference="524" causality="output" variability="continuous" initial="calculated"
       description="Terrain elevation applied under road wheel 5">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[5]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[5]" parameters="station[1].L station[5].L terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start"/></Tool></Annotations>
     </ScalarVariable>
     <!-- Station outputs -->
     <ScalarVariable name="station[1].theta" valueReference="530" causality="output" variability="continuous" initial="calculated"
       description="theta_1: trailing-arm rotation from static (eq. A.14), positive lowering the wheel relative to the hull">
       <Real unit="rad" displayUnit="deg"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].theta" valueReference="531" causality="output" variability="continuous" initial="calculated"
       description="theta_2: trailing-arm rotation from static (eq. A.14), positive lowering the wheel relative to the hull">
       <Real unit="rad" displayUnit="deg"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].theta" valueReference="532" causality="output" variability="continuous" initial="calculated"
       description="theta_3: trailing-arm rotation from static (eq. A.14), positive lowering the wheel relative to the hull">
       <Real unit="rad" displayUnit="deg"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].theta" valueReference="533" causality="output" variability="continuous" initial="calculated"
       description="theta_4: trailing-arm rotation from static (eq. A.14), positive lowering the wheel relative to the hull">
       <Real unit="rad" displayUnit="deg"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].theta" valueReference="534" causality="output" variability="continuous" initial="calculated"
       description="theta_5: trailing-arm rotation from static (eq. A.14), positive lowering the wheel relative to the hull">
       <Real unit="rad" displayUnit="deg"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].s" valueReference="535" causality="output" variability="continuous" initial="calculated"
       description="Compression of station 1 along its shock axis from static (eqs. 4.6, 4.7), positive when the mounts close">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].s" valueReference="536" causality="output" variability="continuous" initial="calculated"
       description="Compression of station 2 along its shock axis from static (eqs. 4.6, 4.7), positive when the mounts close">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].s" valueReference="537" causality="output" variability="continuous" initial="calculated"
       description="Compression of station 3 along its shock axis from static (eqs. 4.6, 4.7), positive when the mounts close">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].s" valueReference="538" causality="output" variability="continuous" initial="calculated"
       description="Compression of station 4 along its shock axis from static (eqs. 4.6, 4.7), positive when the mounts close">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].s" valueReference="539" causality="output" variability="continuous" initial="calculated"
       description="Compression of station 5 along its shock axis from static (eqs. 4.6, 4.7), positive when the mounts close">
       <Real unit="m" displayUnit="mm"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].F" valueReference="540" causality="output" variability="continuous" initial="calculated"
       description="Force of station 1 along its shock axis, positive pushing the mounts apart: the damper force, or the strut's total force (static + dynamic); 0 for a bare torsion bar">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.M_fp strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].F" valueReference="541" causality="output" variability="continuous" initial="calculated"
       description="Force of station 2 along its shock axis, positive pushing the mounts apart: the damper force, or the strut's total force (static + dynamic); 0 for a bare torsion bar">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.M_fp strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].F" valueReference="542" causality="output" variability="continuous" initial="calculated"
       description="Force of station 3 along its shock axis, positive pushing the mounts apart: the damper force, or the strut's total force (static + dynamic); 0 for a bare torsion bar">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.M_fp strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].F" valueReference="543" causality="output" variability="continuous" initial="calculated"
       description="Force of station 4 along its shock axis, positive pushing the mounts apart: the damper force, or the strut's total force (static + dynamic); 0 for a bare torsion bar">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.M_fp strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].F" valueReference="544" causality="output" variability="continuous" initial="calculated"
       description="Force of station 5 along its shock axis, positive pushing the mounts apart: the damper force, or the strut's total force (static + dynamic); 0 for a bare torsion bar">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.M_fp strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].p_gas" valueReference="545" causality="output" variability="continuous" initial="calculated"
       description="Absolute gas pressure of the strut at station 1 (eqs. 2.30-2.33); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.A_p strut.P_at strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].p_gas" valueReference="546" causality="output" variability="continuous" initial="calculated"
       description="Absolute gas pressure of the strut at station 2 (eqs. 2.30-2.33); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.A_p strut.P_at strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].p_gas" valueReference="547" causality="output" variability="continuous" initial="calculated"
       description="Absolute gas pressure of the strut at station 3 (eqs. 2.30-2.33); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.A_p strut.P_at strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].p_gas" valueReference="548" causality="output" variability="continuous" initial="calculated"
       description="Absolute gas pressure of the strut at station 4 (eqs. 2.30-2.33); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.A_p strut.P_at strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].p_gas" valueReference="549" causality="output" variability="continuous" initial="calculated"
       description="Absolute gas pressure of the strut at station 5 (eqs. 2.30-2.33); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.A_p strut.P_at strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].p_1" valueReference="550" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber I of the strut at station 1 (eqs. 2.23, 2.44); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].p_1" valueReference="551" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber I of the strut at station 2 (eqs. 2.23, 2.44); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].p_1" valueReference="552" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber I of the strut at station 3 (eqs. 2.23, 2.44); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].p_1" valueReference="553" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber I of the strut at station 4 (eqs. 2.23, 2.44); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].p_1" valueReference="554" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber I of the strut at station 5 (eqs. 2.23, 2.44); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].p_2" valueReference="555" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber II of the strut at station 1 (eqs. 2.26, 2.47); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].p_2" valueReference="556" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber II of the strut at station 2 (eqs. 2.26, 2.47); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].p_2" valueReference="557" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber II of the strut at station 3 (eqs. 2.26, 2.47); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].p_2" valueReference="558" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber II of the strut at station 4 (eqs. 2.26, 2.47); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].p_2" valueReference="559" causality="output" variability="continuous" initial="calculated"
       description="Absolute fluid pressure in chamber II of the strut at station 5 (eqs. 2.26, 2.47); 0 where the station is not hydropneumatic">
       <Real unit="Pa" displayUnit="bar"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].Q_orifice" valueReference="560" causality="output" variability="continuous" initial="calculated"
       description="Orifice volume flow of the strut at station 1, positive from chamber I to II (eqs. 2.20, 2.42); 0 where the station is not hydropneumatic">
       <Real unit="m3/s" displayUnit="l/min"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].Q_orifice" valueReference="561" causality="output" variability="continuous" initial="calculated"
       description="Orifice volume flow of the strut at station 2, positive from chamber I to II (eqs. 2.20, 2.42); 0 where the station is not hydropneumatic">
       <Real unit="m3/s" displayUnit="l/min"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].Q_orifice" valueReference="562" causality="output" variability="continuous" initial="calculated"
       description="Orifice volume flow of the strut at station 3, positive from chamber I to II (eqs. 2.20, 2.42); 0 where the station is not hydropneumatic">
       <Real unit="m3/s" displayUnit="l/min"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].Q_orifice" valueReference="563" causality="output" variability="continuous" initial="calculated"
       description="Orifice volume flow of the strut at station 4, positive from chamber I to II (eqs. 2.20, 2.42); 0 where the station is not hydropneumatic">
       <Real unit="m3/s" displayUnit="l/min"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].Q_orifice" valueReference="564" causality="output" variability="continuous" initial="calculated"
       description="Orifice volume flow of the strut at station 5, positive from chamber I to II (eqs. 2.20, 2.42); 0 where the station is not hydropneumatic">
       <Real unit="m3/s" displayUnit="l/min"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].cavitation" valueReference="565" causality="output" variability="discrete" initial="calculated"
       description="True while a hydraulic chamber of the strut at station 1 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].cavitation" valueReference="566" causality="output" variability="discrete" initial="calculated"
       description="True while a hydraulic chamber of the strut at station 2 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].cavitation" valueReference="567" causality="output" variability="discrete" initial="calculated"
       description="True while a hydraulic chamber of the strut at station 3 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].cavitation" valueReference="568" causality="output" variability="discrete" initial="calculated"
       description="True while a hydraulic chamber of the strut at station 4 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].cavitation" valueReference="569" causality="output" variability="discrete" initial="calculated"
       description="True while a hydraulic chamber of the strut at station 5 is below zero absolute pressure: outside the thesis model's physical validity (note N21)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.A_p strut.M_fp strut.P_at strut.fluid strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].large_angle" valueReference="570" causality="output" variability="discrete" initial="calculated"
       description="True while the arm rotation at station 1 is beyond the small-angle range, |station[1].theta| &gt; 0.6 rad, far outside the thesis model's validity (note N20; the model runs as stated)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].large_angle" valueReference="571" causality="output" variability="discrete" initial="calculated"
       description="True while the arm rotation at station 2 is beyond the small-angle range, |station[2].theta| &gt; 0.6 rad, far outside the thesis model's validity (note N20; the model runs as stated)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].large_angle" valueReference="572" causality="output" variability="discrete" initial="calculated"
       description="True while the arm rotation at station 3 is beyond the small-angle range, |station[3].theta| &gt; 0.6 rad, far outside the thesis model's validity (note N20; the model runs as stated)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].large_angle" valueReference="573" causality="output" variability="discrete" initial="calculated"
       description="True while the arm rotation at station 4 is beyond the small-angle range, |station[4].theta| &gt; 0.6 rad, far outside the thesis model's validity (note N20; the model runs as stated)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].large_angle" valueReference="574" causality="output" variability="discrete" initial="calculated"
       description="True while the arm rotation at station 5 is beyond the small-angle range, |station[5].theta| &gt; 0.6 rad, far outside the thesis model's validity (note N20; the model runs as stated)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <!-- Design conditions of the strut at each hydropneumatic station (constant over the run; the warnings at initialization) -->
     <ScalarVariable name="station[1].stop_beyond_gas" valueReference="610" causality="output" variability="discrete" initial="calculated"
       description="True when station 1 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.d_1 strut.gamma strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].stop_beyond_gas" valueReference="611" causality="output" variability="discrete" initial="calculated"
       description="True when station 2 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.d_1 strut.gamma strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].stop_beyond_gas" valueReference="612" causality="output" variability="discrete" initial="calculated"
       description="True when station 3 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.d_1 strut.gamma strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].stop_beyond_gas" valueReference="613" causality="output" variability="discrete" initial="calculated"
       description="True when station 4 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.d_1 strut.gamma strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].stop_beyond_gas" valueReference="614" causality="output" variability="discrete" initial="calculated"
       description="True when station 5 is hydropneumatic and its strut's compression stop lies beyond the static gas column, strut.A_p strut.d_1 &gt;= V3phi (eqs. 2.7, 2.18, with the station's static force of note N17): the gas, not the stop, limits compression; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.A_p strut.P_at strut.P_g1 strut.V_g1 strut.d_1 strut.gamma strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].precharge_above_static" valueReference="615" causality="output" variability="discrete" initial="calculated"
       description="True when station 1 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[1].kind strut.A_p strut.P_at strut.P_g1 strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].precharge_above_static" valueReference="616" causality="output" variability="discrete" initial="calculated"
       description="True when station 2 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[2].kind strut.A_p strut.P_at strut.P_g1 strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].precharge_above_static" valueReference="617" causality="output" variability="discrete" initial="calculated"
       description="True when station 3 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[3].kind strut.A_p strut.P_at strut.P_g1 strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].precharge_above_static" valueReference="618" causality="output" variability="discrete" initial="calculated"
       description="True when station 4 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[4].kind strut.A_p strut.P_at strut.P_g1 strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].precharge_above_static" valueReference="619" causality="output" variability="discrete" initial="calculated"
       description="True when station 5 is hydropneumatic and its strut's precharge is above the static gas pressure, strut.P_g1 &gt; P3phi = F_static/strut.A_p + strut.P_at (eq. 2.5, static force of note N17): a real strut would rest on its rebound stop, the model follows eq. 2.7; false at a torsion-bar station; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h station[5].kind strut.A_p strut.P_at strut.P_g1 strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].chamber_1_can_empty" valueReference="620" causality="output" variability="discrete" initial="calculated"
       description="True when station 1 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[1].kind strut.A_p strut.V_1 strut.d_1 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].chamber_1_can_empty" valueReference="621" causality="output" variability="discrete" initial="calculated"
       description="True when station 2 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[2].kind strut.A_p strut.V_1 strut.d_1 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].chamber_1_can_empty" valueReference="622" causality="output" variability="discrete" initial="calculated"
       description="True when station 3 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[3].kind strut.A_p strut.V_1 strut.d_1 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].chamber_1_can_empty" valueReference="623" causality="output" variability="discrete" initial="calculated"
       description="True when station 4 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[4].kind strut.A_p strut.V_1 strut.d_1 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].chamber_1_can_empty" valueReference="624" causality="output" variability="discrete" initial="calculated"
       description="True when station 5 is hydropneumatic with the compressible fluid and its compression stop lies beyond the static volume of chamber I, strut.A_p strut.d_1 &gt;= strut.V_1 (eq. 2.18, eqs. 2.43-2.46, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[5].kind strut.A_p strut.V_1 strut.d_1 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].chamber_2_can_empty" valueReference="625" causality="output" variability="discrete" initial="calculated"
       description="True when station 1 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[1].kind strut.A_p strut.V_2 strut.d_2 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].chamber_2_can_empty" valueReference="626" causality="output" variability="discrete" initial="calculated"
       description="True when station 2 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[2].kind strut.A_p strut.V_2 strut.d_2 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].chamber_2_can_empty" valueReference="627" causality="output" variability="discrete" initial="calculated"
       description="True when station 3 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[3].kind strut.A_p strut.V_2 strut.d_2 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].chamber_2_can_empty" valueReference="628" causality="output" variability="discrete" initial="calculated"
       description="True when station 4 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[4].kind strut.A_p strut.V_2 strut.d_2 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].chamber_2_can_empty" valueReference="629" causality="output" variability="discrete" initial="calculated"
       description="True when station 5 is hydropneumatic with the compressible fluid and its rebound stop lies beyond the static volume of chamber II, strut.A_p strut.d_2 &gt;= strut.V_2 (eq. 2.18, eqs. 2.47-2.49, note N4): the chamber can empty before the stop engages; false otherwise; a condition of the parameters, constant over the run (also a warning at initialization)">
       <Boolean/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="station[5].kind strut.A_p strut.V_2 strut.d_2 strut.fluid"/></Tool></Annotations>
     </ScalarVariable>
     <!-- Rates for controllers and the driver (docs/vehicle-model.md "Driver and mount kinematics") -->
     <ScalarVariable name="station[1].v" valueReference="575" causality="output" variability="continuous" initial="calculated"
       description="Compression rate of station 1 along its shock axis, d/dt station[1].s (eqs. 4.6, 4.7, A.26), positive when the mounts close">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].v" valueReference="576" causality="output" variability="continuous" initial="calculated"
       description="Compression rate of station 2 along its shock axis, d/dt station[2].s (eqs. 4.6, 4.7, A.26), positive when the mounts close">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].v" valueReference="577" causality="output" variability="continuous" initial="calculated"
       description="Compression rate of station 3 along its shock axis, d/dt station[3].s (eqs. 4.6, 4.7, A.26), positive when the mounts close">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].v" valueReference="578" causality="output" variability="continuous" initial="calculated"
       description="Compression rate of station 4 along its shock axis, d/dt station[4].s (eqs. 4.6, 4.7, A.26), positive when the mounts close">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].v" valueReference="579" causality="output" variability="continuous" initial="calculated"
       description="Compression rate of station 5 along its shock axis, d/dt station[5].s (eqs. 4.6, 4.7, A.26), positive when the mounts close">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[1].v_mount" valueReference="580" causality="output" variability="continuous" initial="calculated"
       description="Absolute vertical velocity of the hull at the shock-absorber hull mount B_1 of station 1, up positive: v_h - (station[1].L_s - hull.L_cg) omega_h (A.18)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[2].v_mount" valueReference="581" causality="output" variability="continuous" initial="calculated"
       description="Absolute vertical velocity of the hull at the shock-absorber hull mount B_2 of station 2, up positive: v_h - (station[2].L_s - hull.L_cg) omega_h (A.18)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[3].v_mount" valueReference="582" causality="output" variability="continuous" initial="calculated"
       description="Absolute vertical velocity of the hull at the shock-absorber hull mount B_3 of station 3, up positive: v_h - (station[3].L_s - hull.L_cg) omega_h (A.18)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[4].v_mount" valueReference="583" causality="output" variability="continuous" initial="calculated"
       description="Absolute vertical velocity of the hull at the shock-absorber hull mount B_4 of station 4, up positive: v_h - (station[4].L_s - hull.L_cg) omega_h (A.18)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="station[5].v_mount" valueReference="584" causality="output" variability="continuous" initial="calculated"
       description="Absolute vertical velocity of the hull at the shock-absorber hull mount B_5 of station 5, up positive: v_h - (station[5].L_s - hull.L_cg) omega_h (A.18)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="driver.v_z" valueReference="590" causality="output" variability="continuous" initial="calculated"
       description="Vertical velocity of the driver's seat (driver.L, driver.H), up positive: v_h - driver.L omega_h (A.18)">
       <Real unit="m/s"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="driver.a_z" valueReference="591" causality="output" variability="continuous" initial="calculated"
       description="Vertical acceleration of the driver's seat, up positive: a_h - driver.L alpha_h (A.18)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]" parameters="arm.theta_o arm.zeta driver.L hull.H_cg hull.J_h hull.L_cg hull.M_h station[*].L strut.M_fp strut.fluid terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start track.K_p track.K_w wheel[*].m_w"/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="driver.a_x" valueReference="592" causality="output" variability="continuous" initial="calculated"
       description="Longitudinal acceleration of the driver's seat, forward positive: the derivative of v_x over the last step (its input derivative; 0 when the host gives none) minus driver.H alpha_h (A.18)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]"/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" initialization="y_R[1] y_R[2] y_R[3] y_R[4] y_R[5]" parameters="arm.theta_o arm.zeta driver.H hull.H_cg hull.J_h hull.L_cg hull.M_h station[*].L strut.M_fp strut.fluid terrain.Gd_n0 terrain.file terrain.interpolation terrain.iso_class terrain.kind terrain.l_contact terrain.n_harmonics terrain.n_max terrain.n_min terrain.r_B terrain.seed terrain.w terrain.x_o terrain.x_start track.K_p track.K_w wheel[*].m_w"/></Tool></Annotations>
     </ScalarVariable>
     <!-- Ride metrics at the driver (ISO 2631-1; docs/terrain-and-ride.md) -->
     <ScalarVariable name="ride.a_wz" valueReference="700" causality="output" variability="continuous" initial="calculated"
       description="ISO 2631-1 Wk-weighted vertical acceleration of the driver's seat, driver.a_z through the standard's Wk filter (band limiting included), sampled every 0.5 ms from the integrator's continuous extension (docs/terrain-and-ride.md)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="ride.a_wz_rms" valueReference="701" causality="output" variability="continuous" initial="calculated"
       description="Running r.m.s. of ride.a_wz over 1 s, exponential window (ISO 2631-1 eq. 3, tau = 1 s)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="ride.a_wz_overall" valueReference="702" causality="output" variability="continuous" initial="calculated"
       description="Overall r.m.s. of ride.a_wz since the start time (ISO 2631-1 eq. 1)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="ride.mtvv_z" valueReference="703" causality="output" variability="continuous" initial="calculated"
       description="Maximum transient vibration value of ride.a_wz since the start: the largest ride.a_wz_rms (ISO 2631-1 eq. 4)">
       <Real unit="m/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="ride.vdv_z" valueReference="704" causality="output" variability="continuous" initial="calculated"
       description="Vibration dose value of ride.a_wz since the start, (integral of ride.a_wz^4 dt)^(1/4), in m/s^1.75 (no FMI unit: FMI 2.0 base-unit exponents are integers) (ISO 2631-1 eq. 5)">
       <Real/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <ScalarVariable name="ride.alpha_we_overall" valueReference="705" causality="output" variability="continuous" initial="calculated"
       description="Overall r.m.s. since the start of the ISO 2631-1 We-weighted hull pitch acceleration alpha_h (rotational weighting, band limiting included)">
       <Real unit="rad/s2"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters=""/></Tool></Annotations>
     </ScalarVariable>
     <!-- Calculated parameters -->
     <ScalarVariable name="strut.F_static" valueReference="601" causality="calculatedParameter" variability="fixed" initial="calculated"
       description="Static force of each hydropneumatic strut from strut.sizing (note N17): W/G or W (R/r_s) cos(theta_o), W = M_h g/5">
       <Real unit="N" displayUnit="kN"/>
-      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs=""/></Tool></Annotations>
+      <Annotations><Tool name="hydropneumatic"><Feedthrough inputs="" parameters="arm.R arm.lambda arm.r_s arm.theta_o arm.zeta hull.M_h strut.sizing"/></Tool></Annotations>
     </ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>

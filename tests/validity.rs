@@ -187,7 +187,9 @@ fn vehicle_station_design_outputs_turn_on_exactly_at_their_thresholds() {
     let a_p = start(info, "strut.A_p");
     let (p_3phi, v_3phi) = static_gas(info, f_static, start(info, "strut.P_g1"));
     let compressible = [("strut.fluid", 2.0), ("strut.M_fp", 1.0)];
-    let cases: Vec<(&Condition, Vec<(&str, f64)>, &str, f64)> = vec![
+    // (condition, further parameters, the parameter moved across the threshold, its edge)
+    type Case<'a> = (&'a Condition, Vec<(&'a str, f64)>, &'a str, f64);
+    let cases: Vec<Case> = vec![
         (&STOP_BEYOND_GAS, vec![], "strut.d_1", v_3phi / a_p),
         (&PRECHARGE, vec![], "strut.P_g1", p_3phi),
         (&CHAMBER_1, compressible.to_vec(), "strut.d_1", start(info, "strut.V_1") / a_p),
