@@ -46,14 +46,14 @@ fn variables_are_sorted_by_value_reference_and_slots_are_dense() {
 
 #[test]
 fn counts_match_the_interface_of_issue_2() {
-    // 22 strut parameters + 4 solver + 16 strut outputs (13 Real, 3 Boolean: cavitation and the
-    // design's two validity conditions), plus the model's own (the isolator's
-    // `excitation.beyond_travel` among them).
-    assert_eq!(strut::INFO.variables.len(), 22 + 4 + 16 + 1 + 3 + 1);
-    assert_eq!(isolator::INFO.variables.len(), 22 + 4 + 16 + 8 + 3 + 7);
-    assert_eq!((strut::INFO.n_integers, strut::INFO.n_booleans), (4, 3));
-    assert_eq!((isolator::INFO.n_integers, isolator::INFO.n_booleans), (6, 4));
-    assert_eq!(strut::INFO.n_reals, strut::INFO.variables.len() - 7);
+    // 22 strut parameters + 4 solver + 19 strut outputs (13 Real, 6 Boolean: cavitation, the
+    // design's four validity conditions and the RK4 stability condition), plus the model's own
+    // (the isolator's `excitation.beyond_travel` among them).
+    assert_eq!(strut::INFO.variables.len(), 22 + 4 + 19 + 1 + 3 + 1);
+    assert_eq!(isolator::INFO.variables.len(), 22 + 4 + 19 + 8 + 3 + 7);
+    assert_eq!((strut::INFO.n_integers, strut::INFO.n_booleans), (4, 6));
+    assert_eq!((isolator::INFO.n_integers, isolator::INFO.n_booleans), (6, 7));
+    assert_eq!(strut::INFO.n_reals, strut::INFO.variables.len() - 10);
 }
 
 #[test]
