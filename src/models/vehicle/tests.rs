@@ -70,8 +70,9 @@ fn large_arm_rotation_and_cavitation_warn_once_per_run() {
 fn the_fmi_layer_accepts_the_model() {
     let m = crate::fmi2::factory::<Vehicle>();
     assert_eq!(m.info().identifier, "TrackedVehicle");
-    // station[i].cavitation and station[i].large_angle.
-    assert_eq!(m.info().n_booleans, 10);
+    // station[i].cavitation, station[i].large_angle and the strut design's four conditions
+    // (stop_beyond_gas, precharge_above_static, chamber_1_can_empty, chamber_2_can_empty).
+    assert_eq!(m.info().n_booleans, 5 * 6);
 }
 
 #[test]
