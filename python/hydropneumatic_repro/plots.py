@@ -220,6 +220,8 @@ def sweep_plot(
         if extra:
             for label, f, y, style, *key in extra:
                 ax.plot(f, y, style, color=color(key[0]) if key else REFERENCE, label=label, lw=1.4)
+        if only is not None and len(curves) > 1:
+            _note_coincident(ax, curves, only)
         _freq_axes(ax, ylabel if ax is panels[0][0] else "")
         if mode_name:
             ax.set_title(f"{mode_name} mode", fontsize=10)
@@ -227,6 +229,29 @@ def sweep_plot(
         fig.suptitle(title, fontsize=10)
     legend_below(fig, axes, ncol=3 if split else 2)
     return fig
+
+
+def _note_coincident(ax: Axes, curves: Sequence[tuple], column: str) -> None:
+    """Say so in the panel when the variants lie on the reference curve (the first one): they hide
+    under it at any line width, so the reader is told their largest distance instead."""
+    ref = curves[0][1]
+    spread = float(np.nanmax(ref[column]) - np.nanmin(ref[column]))
+    dev = 0.0
+    for cur in curves[1:]:
+        df = cur[1]
+        y = np.interp(ref["f"], df["f"], df[column])
+        dev = max(dev, float(np.nanmax(np.abs(y - ref[column]))))
+    if spread > 0 and dev < 0.01 * spread:
+        ax.text(
+            0.98,
+            0.95,
+            f"all curves coincide: largest distance {dev:.2g}",
+            transform=ax.transAxes,
+            ha="right",
+            va="top",
+            fontsize=8,
+            bbox=dict(facecolor="white", edgecolor="0.7", alpha=0.9),
+        )
 
 
 def steady_state_history(res: HarmonicResult, Z: float) -> Figure:
@@ -271,21 +296,25 @@ def force_plot(x: np.ndarray, F_nl: np.ndarray, F_lin: np.ndarray, xlabel: str, 
 
 def spectrum_plot(df: pd.DataFrame, kind: str) -> Figure:
     """Peak SDR and SAR against β/β₀ for both base directions; the incompressible values as
-    horizontal lines (β = ∞ has no place on the axis)."""
+    horizontal lines (β = ∞ has no place on the axis). Colour is the configuration, as in every
+    figure (compressible green, incompressible blue); the base direction is the line style and
+    marker (down solid, circles; up dashed, squares)."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
-    dir_color = {"down": BLUE, "up": ORANGE}
+    dir_style = {"down": ("-o", ":"), "up": ("--s", "-.")}
     for ax, col in zip(axes, ("peak_SDR", "peak_SAR")):
-        for d, st in (("down", "-o"), ("up", "--s")):
+        for d, (st, inc_ls) in dir_style.items():
             s = df[(df["kind"] == kind) & (df["direction"] == d)]
             fin = s[np.isfinite(s["beta_ratio"])].sort_values("beta_ratio")
-            ax.plot(fin["beta_ratio"], fin[col], st, color=dir_color[d], label=f"compressible, base {d}", ms=4)
+            ax.plot(
+                fin["beta_ratio"], fin[col], st, color=PALETTE["compressible"], label=f"compressible, base {d}", ms=4
+            )
             inc = s[~np.isfinite(s["beta_ratio"])]
             if len(inc):
                 ax.axhline(
                     float(inc[col].iloc[0]),
-                    color=dir_color[d],
-                    lw=0.9,
-                    ls=":",
+                    color=PALETTE["HP"],
+                    lw=1.1,
+                    ls=inc_ls,
                     label=f"incompressible (β = ∞), base {d}",
                 )
         ax.set_xscale("log")
