@@ -354,6 +354,18 @@ def vehicle_sweep_plot(
     return fig
 
 
+def swings(t: np.ndarray, y: np.ndarray, level: float = 0.1) -> int:
+    """Half-swings of ``y`` from above ``level`` times its largest |value| to below minus that (a
+    hysteresis on the sign, so ripple about zero does not count): an overlay of traces with tens of
+    them hides all but the top one."""
+    a = float(np.max(np.abs(y))) if len(y) else 0.0
+    if a == 0.0:
+        return 0
+    side = np.where(y > level * a, 1, np.where(y < -level * a, -1, 0))
+    side = side[side != 0]
+    return int(np.count_nonzero(np.diff(side)))
+
+
 def vehicle_history(
     runs: Sequence[tuple[str, BumpResult, str]],
     channel: str,
@@ -365,7 +377,9 @@ def vehicle_history(
 
     Displacements overlay in one panel. Accelerations (``stacked``) oscillate with the wheel-hop
     frequencies and would fill an overlay panel; they get one panel per configuration on a
-    common scale, each with its peak marked."""
+    common scale, each with its peak marked. So does any trace that keeps swinging over the
+    window (the undamped middle wheel): see :func:`swings`."""
+    stacked = stacked or any(swings(r.t[r.t <= t_max], r[channel][r.t <= t_max]) > 30 for _, r, _ in runs)
     if not stacked:
         fig, ax = plt.subplots(figsize=(8, 3.8))
         for label, r, key in runs:
