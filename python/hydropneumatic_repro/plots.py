@@ -242,13 +242,14 @@ def _note_coincident(ax: Axes, curves: Sequence[tuple], column: str) -> None:
         y = np.interp(ref["f"], df["f"], df[column])
         dev = max(dev, float(np.nanmax(np.abs(y - ref[column]))))
     if spread > 0 and dev < 0.01 * spread:
+        # Lower left: under a transmissibility that starts at 1, above its high-frequency tail.
         ax.text(
-            0.98,
-            0.95,
+            0.02,
+            0.04,
             f"all curves coincide: largest distance {dev:.2g}",
             transform=ax.transAxes,
-            ha="right",
-            va="top",
+            ha="left",
+            va="bottom",
             fontsize=8,
             bbox=dict(facecolor="white", edgecolor="0.7", alpha=0.9),
         )
