@@ -134,21 +134,11 @@ def shock_table_html(sh: Mapping[tuple[str, str, str], isolator.ShockResult], ki
     tab["p1_min"] = p_min
     tab["t_cavitation"] = t_neg
     tab["v_extension"] = v_ext
-    cols = [
-        "direction",
-        "variant",
-        "peak_SDR",
-        "t_peak_SDR",
-        "peak_SAR",
-        "t_peak_SAR",
-        "peak_SVR",
-        "settling_time",
-        "v_extension",
-        "p1_min",
-        "t_cavitation",
-        "cavitation",
-    ]
-    return table_html(tab[tab["kind"] == kind][cols]) + CAVITATION_NOTE
+    # Two tables, the peaks and the cavitation, so that neither is wider than a 1024 px page.
+    rows = tab[tab["kind"] == kind]
+    peaks = ["direction", "variant", "peak_SDR", "t_peak_SDR", "peak_SAR", "t_peak_SAR", "peak_SVR", "settling_time"]
+    chamber = ["direction", "variant", "v_extension", "p1_min", "t_cavitation", "cavitation"]
+    return table_html(rows[peaks]) + table_html(rows[chamber]) + CAVITATION_NOTE
 
 
 def figures_chapter5(d: dict, figs: Figures) -> dict[str, str]:
