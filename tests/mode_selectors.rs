@@ -38,9 +38,9 @@ fn every_mode_selector_is_an_integer_that_takes_its_codes_and_refuses_others() {
             }
         }
     }
-    // strut: fluid, method; isolator: + spring, excitation.kind; vehicle: + 5 stations, terrain,
-    // sizing, terrain.interpolation; driveline: solver.method, mode; skyhook controller: mode,
-    // variant; sprung mass: excitation.kind; road profile: x_source, terrain.kind,
-    // terrain.interpolation
-    assert_eq!(seen, 2 + 4 + 10 + 2 + 2 + 1 + 3);
+    // strut: fluid, method, input_extrapolation; isolator: fluid, method, spring,
+    // excitation.kind; vehicle: + 5 stations, terrain, sizing, terrain.interpolation; driveline:
+    // solver.method, mode; skyhook controller: mode, variant; sprung mass: excitation.kind,
+    // F_extrapolation; road profile: x_source, terrain.kind, terrain.interpolation
+    assert_eq!(seen, 3 + 4 + 10 + 2 + 2 + 2 + 3);
 }
