@@ -383,67 +383,43 @@ CHANNEL_NAME = {
 }
 
 
+#: The bump figures of one speed in the thesis's order: (kind, channel key, r_B or None for the
+#: peak chart). Ch. 6.4 shows the same 21 figures at 4.17 m/s (Figs 6.8-6.28) and at 6.94 m/s
+#: (Figs 6.29-6.49).
+BUMP_FIGURES_PER_SPEED = [
+    ("t", "bounce", 0.2032),
+    ("t", "bounce", 0.3048),
+    ("p", "bounce", None),
+    ("t", "bounce_acceleration", 0.2032),
+    ("t", "bounce_acceleration", 0.3048),
+    ("p", "bounce_acceleration", None),
+    ("t", "pitch", 0.2032),
+    ("t", "pitch", 0.3048),
+    ("p", "pitch", None),
+    ("t", "pitch_acceleration", 0.2032),
+    ("t", "pitch_acceleration", 0.3048),
+    ("p", "pitch_acceleration", None),
+    ("t", "wheel1", 0.2032),
+    ("t", "wheel5", 0.2032),
+    ("t", "wheel1", 0.3048),
+    ("t", "wheel5", 0.3048),
+    ("p", "wheel1", None),
+    ("p", "wheel5", None),
+    ("t", "wheel3", 0.2032),
+    ("t", "wheel3", 0.3048),
+    ("p", "wheel3", None),
+]
+#: (v_x, number of its first figure in Ch. 6).
+BUMP_SPEEDS = [(4.17, 8), (6.94, 29)]
+
+
 def bump_figure_plan() -> list[tuple[str, str, str, float | None, float]]:
     """(figure number, kind, channel key, r_B or None for the peak chart, v_x) for Figs 6.8-6.49."""
-    plan = []
-    seq = [
-        (
-            4.17,
-            [
-                ("6.8", "t", "bounce", 0.2032),
-                ("6.9", "t", "bounce", 0.3048),
-                ("6.10", "p", "bounce", None),
-                ("6.11", "t", "bounce_acceleration", 0.2032),
-                ("6.12", "t", "bounce_acceleration", 0.3048),
-                ("6.13", "p", "bounce_acceleration", None),
-                ("6.14", "t", "pitch", 0.2032),
-                ("6.15", "t", "pitch", 0.3048),
-                ("6.16", "p", "pitch", None),
-                ("6.17", "t", "pitch_acceleration", 0.2032),
-                ("6.18", "t", "pitch_acceleration", 0.3048),
-                ("6.19", "p", "pitch_acceleration", None),
-                ("6.20", "t", "wheel1", 0.2032),
-                ("6.21", "t", "wheel5", 0.2032),
-                ("6.22", "t", "wheel1", 0.3048),
-                ("6.23", "t", "wheel5", 0.3048),
-                ("6.24", "p", "wheel1", None),
-                ("6.25", "p", "wheel5", None),
-                ("6.26", "t", "wheel3", 0.2032),
-                ("6.27", "t", "wheel3", 0.3048),
-                ("6.28", "p", "wheel3", None),
-            ],
-        ),
-        (
-            6.94,
-            [
-                ("6.29", "t", "bounce", 0.2032),
-                ("6.30", "t", "bounce", 0.3048),
-                ("6.31", "p", "bounce", None),
-                ("6.32", "t", "bounce_acceleration", 0.2032),
-                ("6.33", "t", "bounce_acceleration", 0.3048),
-                ("6.34", "p", "bounce_acceleration", None),
-                ("6.35", "t", "pitch", 0.2032),
-                ("6.36", "t", "pitch", 0.3048),
-                ("6.37", "p", "pitch", None),
-                ("6.38", "t", "pitch_acceleration", 0.2032),
-                ("6.39", "t", "pitch_acceleration", 0.3048),
-                ("6.40", "p", "pitch_acceleration", None),
-                ("6.41", "t", "wheel1", 0.2032),
-                ("6.42", "t", "wheel5", 0.2032),
-                ("6.43", "t", "wheel1", 0.3048),
-                ("6.44", "t", "wheel5", 0.3048),
-                ("6.45", "p", "wheel1", None),
-                ("6.46", "p", "wheel5", None),
-                ("6.47", "t", "wheel3", 0.2032),
-                ("6.48", "t", "wheel3", 0.3048),
-                ("6.49", "p", "wheel3", None),
-            ],
-        ),
+    return [
+        (f"6.{first + k}", kind, ch, r, v)
+        for v, first in BUMP_SPEEDS
+        for k, (kind, ch, r) in enumerate(BUMP_FIGURES_PER_SPEED)
     ]
-    for v, items in seq:
-        for n, kind, ch, r in items:
-            plan.append((n, kind, ch, r, v))
-    return plan
 
 
 def figures_chapter6(d: dict, figs: Figures) -> dict[str, str]:
