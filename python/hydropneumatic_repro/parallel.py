@@ -10,8 +10,16 @@
   and kept for the life of the process, so a report made of many sweeps pays the start-up once
   (:func:`shutdown` stops it; it also runs at interpreter exit).
 
-``n_jobs=1`` (or a single task to run) runs the tasks in this process, without a cluster. Tasks
-are sent in chunks (:data:`CHUNKS_PER_WORKER`).
+``n_jobs=1`` (or a single task to run) runs the tasks in this process, without a cluster.
+
+Scheduling: :func:`pmap` keeps :data:`IN_FLIGHT_PER_WORKER` chunks of tasks per worker thread on
+the cluster and submits the next chunk whenever one finishes, so the work goes to whichever
+worker is free (no static assignment of the whole batch, whose tail imbalance with runs of very
+different cost left one worker idle for minutes). The first chunks hold one task each; then a
+chunk holds about :data:`CHUNK_SECONDS` of work at the mean cost measured so far (short runs
+travel in groups, long runs alone), and never more than the remaining tasks over
+:data:`TAIL_CHUNKS_PER_WORKER` chunks per worker. Chunking changes only which process runs a
+task, never its result.
 
 Each worker process extracts and instantiates its own FMU once
 (:func:`hydropneumatic_repro.fmu.instance`, one instance per worker thread) and reuses it for every
@@ -38,6 +46,7 @@ import json
 import logging
 import os
 import pickle
+import time
 import traceback
 from dataclasses import dataclass
 from pathlib import Path
@@ -232,27 +241,42 @@ def _portable(e: BaseException) -> BaseException:
         return RuntimeError(f"{type(e).__name__}: {e}")
 
 
-def _run_chunk(fn: Callable, chunk: list[dict]) -> list[tuple[bool, object, str]]:
-    """Run a chunk of tasks on a worker: (True, result, "") or (False, error, traceback) each."""
+def _run_chunk(fn: Callable, chunk: list[dict]) -> list[tuple[bool, object, str, float]]:
+    """Run a chunk of tasks on a worker: (True, result, "", seconds) or (False, error, traceback,
+    seconds) each, seconds the task's wall time on the worker (for the chunk sizing)."""
     out = []
     for task in chunk:
+        t0 = time.perf_counter()
         try:
-            out.append((True, fn(**task), ""))
+            out.append((True, fn(**task), "", time.perf_counter() - t0))
         except Exception as e:
-            out.append((False, _portable(e), traceback.format_exc()))
+            out.append((False, _portable(e), traceback.format_exc(), time.perf_counter() - t0))
     return out
 
 
-CHUNKS_PER_WORKER = 16
-"""Tasks are sent in chunks, about this many per worker and sweep (the last chunks to finish leave
-a worker idle for at most about 1/16 of its share): a Dask task costs ~10-25 ms of
-scheduler and worker time on a busy 2-core machine (measured), as much as a short isolator run, so
-short runs travel in groups; the chunks still balance the load and a lost worker loses only its
-chunks, which Dask reruns elsewhere."""
+CHUNK_SECONDS = 0.5
+"""Target wall time of one chunk (s). A Dask task costs ~10-25 ms of scheduler and worker time on
+a busy 2-core machine (measured), as much as a short isolator run, so short runs travel in
+groups of about this duration; long runs (a vehicle's harmonic run near a wheel resonance takes
+tens of seconds) travel one by one."""
+IN_FLIGHT_PER_WORKER = 2
+"""Chunks submitted per worker thread at a time: the one it runs and the next, so that a worker
+never waits for a scheduler round trip, and no more, so that the chunks go to whichever worker
+is free (a dynamic schedule: the load balances whatever the tasks' costs and order)."""
+TAIL_CHUNKS_PER_WORKER = 4
+"""A chunk holds at most the remaining tasks / (this x workers): the last chunks are small, so
+the workers finish together."""
 
 
-def chunk_size(n_tasks: int, n_workers: int) -> int:
-    return max(1, n_tasks // (CHUNKS_PER_WORKER * max(1, n_workers)))
+def chunk_size(n_remaining: int, n_workers: int, seconds_per_task: float | None) -> int:
+    """Tasks in the next chunk: 1 until a task's cost has been measured (``seconds_per_task``
+    None), then about :data:`CHUNK_SECONDS` of work, at most the remaining tasks over
+    :data:`TAIL_CHUNKS_PER_WORKER` chunks per worker, at least 1."""
+    if seconds_per_task is None:
+        return 1
+    by_cost = int(CHUNK_SECONDS / max(seconds_per_task, 1e-6))
+    by_tail = n_remaining // (TAIL_CHUNKS_PER_WORKER * max(1, n_workers))
+    return max(1, min(by_cost, by_tail))
 
 
 def pmap(
@@ -308,28 +332,41 @@ def pmap(
 
             c = client(n_jobs, scheduler)
             workers = sum(c.nthreads().values()) or 1
-            size = chunk_size(len(todo), workers)
-            chunks = [todo[k : k + size] for k in range(0, len(todo), size)]
-            # one graph update for the whole batch (a submit per task is a message per task)
-            futs = c.map(functools.partial(_run_chunk, fn), [[tasks[i] for i in ch] for ch in chunks], pure=False)
-            futures = dict(zip(futs, chunks))
+            pending = list(todo)  # in task order; chunks are taken from the front
+            futures: dict = {}
+            measured = [0.0, 0]  # seconds, tasks finished
+
+            def submit(ac: object) -> None:
+                while pending and len(futures) < IN_FLIGHT_PER_WORKER * workers:
+                    per_task = measured[0] / measured[1] if measured[1] else None
+                    size = chunk_size(len(pending), workers, per_task)
+                    idx, pending[:size] = pending[:size], []
+                    fut = c.submit(_run_chunk, fn, [tasks[i] for i in idx], pure=False)
+                    futures[fut] = idx
+                    ac.add(fut)
+
+            ac = as_completed([], loop=c.loop, with_results=True, raise_errors=False)
             try:
+                submit(ac)
                 # results are fetched in the background as chunks finish (with_results)
-                for fut, value in as_completed(list(futures), loop=c.loop, with_results=True, raise_errors=False):
-                    idx = futures[fut]
+                for fut, value in ac:
+                    idx = futures.pop(fut)
                     if fut.status == "error":  # the chunk itself failed (e.g. KilledWorker)
                         tb = "".join(traceback.format_tb(fut.traceback()))
                         for i in idx:
                             failures.append(Failure(i, tasks[i], fut.exception(), tb))
                             bar.update()
                     else:
-                        for i, (ok, v, tb) in zip(idx, value):
+                        for i, (ok, v, tb, dt) in zip(idx, value):
+                            measured[0] += dt
+                            measured[1] += 1
                             if ok:
                                 done(i, v)
                             else:
                                 failures.append(Failure(i, tasks[i], v, tb))
                                 bar.update()
                     fut.release()
+                    submit(ac)
             finally:
                 for fut in futures:
                     if not fut.done():

@@ -201,11 +201,13 @@ def test_a_worker_killed_mid_sweep_does_not_change_the_result(serial, fresh_clus
     assert identical(out["result"], expected)
 
 
-@pytest.mark.parametrize("chunks_per_worker", [16, 1])  # one run per Dask task; four
+# one run per Dask task; after the first runs, chunks of two (the failing run shares its chunk)
+@pytest.mark.parametrize("chunk_seconds,tail_chunks", [(0.0, 4), (1e9, 1)], ids=["chunks of 1", "chunks of 2"])
 def test_a_failing_run_is_reported_with_its_parameters_and_the_others_complete(
-    serial, tmp_path, monkeypatch, chunks_per_worker
+    serial, tmp_path, monkeypatch, chunk_seconds, tail_chunks
 ):
-    monkeypatch.setattr(parallel, "CHUNKS_PER_WORKER", chunks_per_worker)
+    monkeypatch.setattr(parallel, "CHUNK_SECONDS", chunk_seconds)
+    monkeypatch.setattr(parallel, "TAIL_CHUNKS_PER_WORKER", tail_chunks)
     path, tasks, expected = serial
     bad = dict(tasks[4], params={**tasks[4]["params"], "strut.A_p": float("nan")})
     mixed = tasks[:4] + [bad] + tasks[5:8]
@@ -225,3 +227,32 @@ def test_a_failing_run_is_reported_with_its_parameters_and_the_others_complete(
     assert identical(err.results[:4], expected[:4]) and identical(err.results[5:], expected[5:8])
     assert err.results[4] is None
     assert cache.misses == len(mixed) and len(list(cache.dir.glob("*.pkl"))) == len(mixed) - 1
+
+
+def test_chunk_size_follows_the_measured_cost_and_shrinks_at_the_tail():
+    # before a cost is known: one task per chunk
+    assert parallel.chunk_size(1000, 2, None) == 1
+    # short tasks: about CHUNK_SECONDS of work per chunk
+    assert parallel.chunk_size(1000, 2, parallel.CHUNK_SECONDS / 10) == 10
+    # long tasks: alone
+    assert parallel.chunk_size(1000, 2, 30.0) == 1
+    # near the end: at most remaining / (TAIL_CHUNKS_PER_WORKER x workers), at least 1
+    tail = parallel.TAIL_CHUNKS_PER_WORKER
+    assert parallel.chunk_size(8 * tail, 2, 1e-6) == 4
+    assert parallel.chunk_size(1, 2, 1e-6) == 1
+
+
+def test_the_schedule_is_dynamic_a_long_task_does_not_hold_back_the_others():
+    # One long task (sleep 3 s) first and 30 short ones (20 ms): the worker that runs the long
+    # one must not also be handed a share of the short ones in advance (a static assignment of
+    # the batch makes the others wait behind it); the other worker runs (nearly) all of them.
+    # Each task reports the pid of the process that ran it (the shell's parent: the worker).
+    def task(seconds: float) -> dict:
+        return dict(args=["sh", "-c", f"sleep {seconds}; echo $PPID"], capture_output=True, text=True, check=True)
+
+    tasks = [task(3.0)] + [task(0.02) for _ in range(30)]
+    out = pmap(subprocess.run, tasks, fmu_path="", n_jobs=2, progress=False)
+    pids = [int(r.stdout) for r in out]
+    long_worker = pids[0]
+    assert len(set(pids)) == 2, "both workers ran tasks"
+    assert pids.count(long_worker) <= 3, pids
