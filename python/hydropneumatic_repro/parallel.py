@@ -40,7 +40,6 @@ instant, and rebuilding the FMU (a new binary) invalidates its entries.
 from __future__ import annotations
 
 import atexit
-import functools
 import hashlib
 import json
 import logging
