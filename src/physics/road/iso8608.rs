@@ -190,6 +190,21 @@ impl RandomProfile {
         self.k.iter().map(|k| k / (2.0 * PI))
     }
 
+    /// 2π n_k (rad/m) of every harmonic.
+    pub fn wavenumbers(&self) -> impl Iterator<Item = f64> + '_ {
+        self.k.iter().copied()
+    }
+
+    /// A_k (m) of every harmonic.
+    pub fn amplitudes(&self) -> impl Iterator<Item = f64> + '_ {
+        self.a.iter().copied()
+    }
+
+    /// φ_k (rad) of every harmonic.
+    pub fn phases(&self) -> impl Iterator<Item = f64> + '_ {
+        self.phi.iter().copied()
+    }
+
     /// The profile averaged over a contact length `l` (m) centred on the contact point,
     /// y_b(x) = 1/l ∫_{x−l/2}^{x+l/2} y dx': a linear model of the bridging of short wavelengths
     /// by a road wheel's or track pad's footprint. Exact per harmonic: A_k → A_k sinc(n_k l),

@@ -4,13 +4,17 @@
 //! (The thesis's bump and harmonic terrains are in [`crate::physics::vehicle::terrain`].)
 //!
 //! - [`iso8608`]: random profiles of ISO 8608 classes A–H or a given G_d(n0), w;
-//! - [`table`]: a measured profile from a two-column table, linear or spline.
+//! - [`table`]: a measured profile from a two-column table, linear or spline;
+//! - [`tabulated`]: a random profile on a grid, cubic Hermite between the nodes (the cheap form
+//!   the FMUs evaluate).
 
 pub mod iso8608;
 pub mod table;
+pub mod tabulated;
 
 pub use iso8608::{Iso8608Spec, ProfileAtOffsets, RandomProfile, RoadClass};
 pub use table::{Interpolation, TableError, TableProfile};
+pub use tabulated::TabulatedProfile;
 
 /// A road profile: elevation (m) and slope (m/m) at distance `x` (m).
 pub trait RoadProfile {

@@ -15,7 +15,7 @@ use std::sync::Arc;
 
 use super::geometry::N_STATIONS;
 use super::ParamError;
-use crate::physics::road::{ProfileAtOffsets, RandomProfile, RoadProfile, TableProfile};
+use crate::physics::road::{RandomProfile, RoadProfile, TableProfile, TabulatedProfile};
 
 /// Semicircle of radius `r_b` centred at 0, evaluated at signed distance `x` (m).
 #[inline]
@@ -110,10 +110,11 @@ pub fn trailing_offsets(l: &[f64; N_STATIONS]) -> [f64; N_STATIONS] {
     offsets
 }
 
-/// A road profile along the path: the random one shares its harmonics between the wheels.
+/// A road profile along the path: the random one tabulated on a grid (cubic Hermite between
+/// exact nodes, filled as the wheels advance; [`TabulatedProfile`]), shared by the wheels.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PathProfile {
-    Random(ProfileAtOffsets),
+    Random(TabulatedProfile),
     Table(TableProfile),
 }
 
@@ -121,7 +122,8 @@ pub enum PathProfile {
 /// at s_i = s_o + X − offsets[i] after travelling X.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathTerrain {
-    /// Shared between copies of an instance (FMU states): the tables are immutable.
+    /// Shared between copies of an instance (FMU states): the profile is immutable (the random
+    /// profile's grid is a cache of a pure function of it).
     profile: Arc<PathProfile>,
     /// s_o: the profile distance under the first point at the start (m).
     pub s_o: f64,
@@ -132,8 +134,8 @@ impl PathTerrain {
     /// A random profile under points trailing by `offsets` (m), first point at `s_o` (m).
     pub fn random(profile: RandomProfile, s_o: f64, offsets: [f64; N_STATIONS]) -> Result<Self, ParamError> {
         Self::check(s_o, &offsets)?;
-        let at = ProfileAtOffsets::new(profile, &offsets);
-        Ok(PathTerrain { profile: Arc::new(PathProfile::Random(at)), s_o, offsets })
+        let tab = TabulatedProfile::new(profile);
+        Ok(PathTerrain { profile: Arc::new(PathProfile::Random(tab)), s_o, offsets })
     }
 
     /// A measured profile under points trailing by `offsets` (m), first point at `s_o` (m).
@@ -162,7 +164,7 @@ impl PathTerrain {
         let s = self.s_o + distance;
         let (mut y, mut dy) = ([0.0; N_STATIONS], [0.0; N_STATIONS]);
         match &*self.profile {
-            PathProfile::Random(at) => at.eval(s, &mut y, &mut dy),
+            PathProfile::Random(tab) => tab.eval_at_offsets(s, &self.offsets, &mut y, &mut dy),
             PathProfile::Table(t) => t.eval_at_offsets(s, &self.offsets, &mut y, &mut dy),
         }
         (y, dy)
