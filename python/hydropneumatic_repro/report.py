@@ -32,7 +32,7 @@ import pandas as pd
 
 from . import claims as C
 from . import experiments as X
-from . import isolator, vehicle
+from . import isolator, report_ride, vehicle
 from .figures import CAPTIONS
 from .linearization import Linearization
 from .params import static_state
@@ -1067,6 +1067,7 @@ def toc_html(fig5: list[str], fig6: list[str], has6: bool) -> str:
         ),
         ("ch5", "Chapter 5: single-DOF isolator", figs(fig5)),
         ("ch6", "Chapter 6: tracked vehicle", figs(fig6)),
+        (report_ride.SECTION_ID, report_ride.TITLE, ""),
         ("runtime", "Runtime", ""),
     ]
     return (
@@ -1088,6 +1089,7 @@ def write_html(
     note6: str,
     timer: Timer,
     meta: dict,
+    ride_html: str = "",
 ) -> Path:
     from .claims6 import CLAIMS as CLAIMS6
     from .claims6 import FIG_CLAIMS as FIG_CLAIMS_6
@@ -1164,6 +1166,7 @@ def write_html(
     for n in fig6:
         vs = [v for cid in FIG_CLAIMS_6[n] for v in (v6 or {}).get(cid, [])]
         parts.append(section_html(n, figs.paths.get(n), vs, (extra6 or {}).get(n, ""), note6))
+    parts.append(ride_html or report_ride.section_html(None, None, LINKS.doc, table_html))
     parts.append(
         "<h2 id='runtime'>Runtime</h2>"
         + table_html(
@@ -1208,6 +1211,9 @@ def build(
         v6 = verdicts_chapter6(d6)
         extra6 = figures_chapter6(d6, figs)
         timer.mark("Chapter 6 figures")
+        ride = report_ride.run_ride_map(veh, cache, quick)
+        ride_fig = report_ride.figure(ride["summary"], figs)
+        timer.mark("ride on random terrain")
     else:
         note6 = (
             f"{veh} is missing (the vehicle FMU has not been built), so the Chapter 6 experiments did not run"
@@ -1220,7 +1226,10 @@ def build(
         "guid6": _fmu.load(veh).guid if d6 else None,
         "cache": f"cache: {cache.hits} hits, {cache.misses} misses",
     }
-    path = write_html(out, d5, v5, extra5, figs, d6, v6, extra6, note6, timer, meta)
+    ride_html = ""
+    if d6 is not None:
+        ride_html = report_ride.section_html(ride, ride_fig, Links(out).doc, table_html)
+    path = write_html(out, d5, v5, extra5, figs, d6, v6, extra6, note6, timer, meta, ride_html)
     allv = dict(v5) | dict(v6 or {})
     summary = {
         cid: [dict(reading=v.reading, status=v.status, detail=v.detail, parts=v.parts, numbers=v.numbers) for v in vs]

@@ -35,6 +35,11 @@ Terrain (a dict):
   [n_min, n_max] (default 0.011-2.83 cycles/m).
 
 Metric: the Wk-weighted r.m.s. of the driver's vertical acceleration over t_from <= t <= t_end.
+On random terrain a fixed time window covers a different stretch of road at every speed (4v to
+12v m for the defaults), so that m(v) of one seed is as rough in v as the road is in distance;
+``distance`` (m) instead measures every speed over the same stretch, profile distances
+[0, distance] under the first wheel (``terrain.x_start`` = -v t_from, t_end = t_from +
+distance / v): m(v) is then the ride over one test course at speed v.
 With the FMU's own ``ride.a_wz_overall`` output (overall r.m.s. since the start of the run,
 A(t)) the run steps in few large communication steps and reads A at ``t_from`` and ``t_end``
 (the fast way: no output loop in Python); the r.m.s. over the window is
@@ -112,10 +117,20 @@ def ride_task(
     comm_step: float,
     driver_x: float | None,
     fast: bool | None,
+    distance: float | None = None,
 ) -> dict:
     """One run at speed ``v_x``: the Wk-weighted overall r.m.s. at the driver (m/s^2). ``fast``:
     read the FMU's ``ride.a_wz_overall`` after stepping in ``comm_step`` steps (None: when the FMU
-    has that output), else sample a_h, alpha_h every ``h_out`` and weight them in Python."""
+    has that output), else sample a_h, alpha_h every ``h_out`` and weight them in Python.
+    ``distance`` (m, random terrain only): measure over the same stretch of road at every speed,
+    profile distances [0, distance] under the first wheel: ``terrain.x_start`` = -v_x t_from and
+    t_end = t_from + distance / v_x (``t_end`` is then ignored)."""
+    extra = {}
+    if distance is not None:
+        if terrain["kind"] != "random":
+            raise ValueError(f"distance: only for random terrain, not {terrain['kind']!r}")
+        t_end = t_from + float(distance) / v_x
+        extra["terrain.x_start"] = -v_x * t_from
     inst = _fmu.instance(fmu_path)
     has_fast = FAST_OUTPUT in inst.model.variables
     use_fast = has_fast if fast is None else fast
@@ -125,7 +140,7 @@ def ride_task(
     if driver_x is None:
         driver_x = -inst.model.start_value("driver.L") if has_seat else 0.0
     seat = {"driver.L": -float(driver_x)} if has_seat else {}
-    inst.start({**params, **seat, **_terrain_parameters(terrain, v_x, seed), "v_x": v_x}, stop_time=t_end)
+    inst.start({**params, **seat, **_terrain_parameters(terrain, v_x, seed), **extra, "v_x": v_x}, stop_time=t_end)
     if use_fast:
         a_from = 0.0
         if t_from > 0.0:
@@ -155,6 +170,9 @@ def _run(batch: list[tuple[dict, float]], settings: dict, cache: object, progres
              **{k: settings[k] for k in ("t_end", "t_from", "h_out", "comm_step", "driver_x", "fast")})
         for p, v in batch
     ]  # fmt: skip
+    if settings.get("distance") is not None:
+        for t in tasks:
+            t["distance"] = settings["distance"]
     raw = pmap(
         ride_task,
         tasks,
@@ -240,6 +258,7 @@ def ride_map(
     comm_step: float = 1.0,
     driver_x: float | None = None,
     fast: bool | None = None,
+    distance: float | None = None,
     sizing: str = "equilibrium",
     overrides: Mapping | None = None,
     fmu: str | None = None,
@@ -259,6 +278,7 @@ def ride_map(
         fmu, v_min, v_max, n_scan=int(n_scan), v_tol=float(v_tol), m_rtol=float(m_rtol), max_iter=int(max_iter),
         t_end=float(t_end), t_from=float(t_from), h_out=float(h_out), comm_step=float(comm_step),
         driver_x=None if driver_x is None else float(driver_x), fast=fast, scheduler=scheduler,
+        distance=None if distance is None else float(distance),
     )  # fmt: skip
     problems = []
     for conf in configurations:
@@ -300,9 +320,16 @@ def ride_limited_speed(
     return out
 
 
-def plot_ride_map(summary: pd.DataFrame, ax: object = None, title: str | None = None) -> object:
+def plot_ride_map(
+    summary: pd.DataFrame,
+    ax: object = None,
+    title: str | None = None,
+    colors: Mapping[str, str] | None = None,
+    labels: Mapping[str, str] | None = None,
+) -> object:
     """Ride-limited speed (mean over seeds, error bars min-max) against r.m.s. roughness (mm),
-    one line per configuration. Returns the matplotlib Axes."""
+    one line per configuration (``colors``, ``labels``: by configuration name). Returns the
+    matplotlib Axes."""
     import matplotlib.pyplot as plt
 
     if ax is None:
@@ -312,7 +339,9 @@ def plot_ride_map(summary: pd.DataFrame, ax: object = None, title: str | None = 
         x = 1e3 * g["rms_roughness"].to_numpy()
         y = g["v_mean"].to_numpy()
         err = np.vstack([y - g["v_min"].to_numpy(), g["v_max"].to_numpy() - y])
-        ax.errorbar(x, y, yerr=err, marker="o", capsize=3, label=str(conf))
+        style = {"color": colors[conf]} if colors and conf in colors else {}
+        label = (labels or {}).get(conf, str(conf))
+        ax.errorbar(x, y, yerr=err, marker="o", capsize=3, label=label, **style)
     ax.set_xlabel("r.m.s. roughness (mm)")
     ax.set_ylabel("ride-limited speed (m/s)")
     crit = summary["criterion"].iloc[0] if len(summary) else math.nan
