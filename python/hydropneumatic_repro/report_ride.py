@@ -119,6 +119,10 @@ def figure(summary: pd.DataFrame, figs: Figures) -> str:
     ticks = 1e3 * np.sort(summary["rms_roughness"].unique())
     ax.set_xticks(ticks, [f"{t:.1f}" for t in ticks], minor=False)
     ax.set_xticks([], minor=True)
+    lo, hi = ax.get_ylim()
+    yt = [v for v in (1, 1.5, 2, 3, 4, 6, 8, 10, 15, 20, 30, 40) if lo <= v <= hi]
+    ax.set_yticks(yt, [f"{v:g}" for v in yt], minor=False)
+    ax.set_yticks([], minor=True)
     ax.get_legend().remove()
     legend_below(fig, ax, ncol=2)
     return figs.save(FIGURE, fig)
