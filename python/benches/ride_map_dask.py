@@ -1,14 +1,18 @@
 """Benchmark: a 200-run ride map on 1 and 2 Dask workers, and the per-run cost of a 1 ms output
 loop against a few large communication steps.
 
-    HYDROPNEUMATIC_DIST=dist python python/benches/ride_map_dask.py [--runs 200] [--workers 1 2]
+    HYDROPNEUMATIC_DIST=dist python python/benches/ride_map_dask.py [--runs 200] [--workers 1 2] [--repeat 2]
 
-The map is the scan of a ride-limited-speed search (hydropneumatic_repro.ride_speed.ride_task):
-both thesis vehicles x 5 harmonic roughnesses x 20 speeds 2-12 m/s, 8 s simulated each, the
-Wk-weighted r.m.s. computed from a_h sampled every 2 ms. Each worker count gets its own
-LocalCluster (single-threaded worker processes), warmed up (FMU extracted and instantiated on
-every worker) before the clock starts, so the wall time is the map's alone. Parallel efficiency
-= T_1 / (n T_n). Results are not cached.
+The map is the scan of the report's ride-limited-speed map (hydropneumatic_repro.report_ride):
+both thesis vehicles x 5 ISO 8608 roughnesses x 4 seeds x 5 speeds 2-20 m/s on random terrain,
+each run over the same 100 m course through the fast path (1 s communication steps, the FMU's
+ride.a_wz_overall read at the ends), as hydropneumatic_repro.ride_speed.ride_task runs it. Each
+worker count gets its own LocalCluster (single-threaded worker processes), warmed up (FMU
+extracted and instantiated on every worker, and one run each) before the clock starts, so the
+wall time is the map's alone. The worker counts alternate for ``--repeat`` rounds (1, 2, 1, 2,
+...: a change of the machine's load between rounds shows as a spread, not as a bias of one
+count), and the load average is printed around every map. Parallel efficiency = T_1 / (n T_n)
+from the best time of each count. Results are not cached.
 """
 
 from __future__ import annotations
@@ -21,28 +25,30 @@ import time
 
 from distributed import Client, LocalCluster
 from hydropneumatic_repro import fmu as F
-from hydropneumatic_repro import ride_speed, vehicle
+from hydropneumatic_repro import report_ride, ride_speed, vehicle
 from hydropneumatic_repro.parallel import pmap
 
 
 def map_tasks(n_runs: int) -> list[dict]:
     path = vehicle.vehicle_fmu()
-    roughness = [0.004, 0.008, 0.012, 0.016, 0.020]
+    st = report_ride.SETTINGS
     tasks = []
-    for conf in ("conventional", "hydropneumatic"):
+    for conf in report_ride.CONFIGURATIONS:
         params = vehicle.parameters(conf)
-        for Y in roughness:
-            for k in range(20):
-                tasks.append(
-                    dict(fmu_path=path, params=params, terrain={"kind": "harmonic", "Y": Y, "wavelength": 4.0},
-                         v_x=2.0 + 10.0 * k / 19, seed=1, t_end=8.0, t_from=3.0, h_out=2e-3, comm_step=1.0,
-                         driver_x=0.0, fast=False)
-                )  # fmt: skip
+        for terrain in report_ride.terrains():
+            for seed in report_ride.SEEDS:
+                for k in range(5):
+                    tasks.append(
+                        dict(fmu_path=path, params=params, terrain=terrain, v_x=2.0 + 18.0 * k / 4, seed=seed,
+                             t_end=st["t_end"], t_from=st["t_from"], h_out=2e-3, comm_step=st["comm_step"],
+                             driver_x=None, fast=True, distance=st["distance"])
+                    )  # fmt: skip
     return (tasks * (n_runs // len(tasks) + 1))[:n_runs]
 
 
-def _warm(path: str) -> int:
-    F.instance(path)
+def _warm(task: dict) -> int:
+    F.instance(task["fmu_path"])
+    ride_speed.ride_task(**task)
     return os.getpid()
 
 
@@ -50,7 +56,7 @@ def time_map(tasks: list[dict], n_workers: int) -> float:
     with LocalCluster(
         n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
     ) as cluster, Client(cluster) as client:  # fmt: skip
-        client.run(_warm, tasks[0]["fmu_path"])
+        client.run(_warm, tasks[0])
         t0 = time.perf_counter()
         pmap(ride_speed.ride_task, tasks, fmu_path=tasks[0]["fmu_path"], scheduler=cluster.scheduler_address,
              progress=False)  # fmt: skip
@@ -83,19 +89,28 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=200)
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeat", type=int, default=2)
     args = ap.parse_args()
     print(f"load average before: {os.getloadavg()}")
     for label, t in per_run().items():
         print(f"per run, {label}: {1e3 * t:.0f} ms (median of 10)")
     tasks = map_tasks(args.runs)
-    walls = {}
-    for n in args.workers:
-        walls[n] = time_map(tasks, n)
-        print(f"{args.runs} runs on {n} worker(s): {walls[n]:.1f} s ({1e3 * walls[n] / args.runs:.0f} ms per run)")
-    if 1 in walls:
-        for n, w in walls.items():
+    walls: dict[int, list[float]] = {n: [] for n in args.workers}
+    for r in range(args.repeat):
+        for n in args.workers:
+            before = os.getloadavg()[0]
+            w = time_map(tasks, n)
+            walls[n].append(w)
+            print(
+                f"round {r + 1}: {args.runs} runs on {n} worker(s): {w:.1f} s ({1e3 * w / args.runs:.0f} ms per run); "
+                f"1-min load average {before:.1f} -> {os.getloadavg()[0]:.1f}",
+                flush=True,
+            )
+    best = {n: min(w) for n, w in walls.items()}
+    if 1 in best:
+        for n, w in best.items():
             if n > 1:
-                print(f"parallel efficiency on {n} workers: {100 * walls[1] / (n * w):.0f} %")
+                print(f"parallel efficiency on {n} workers (best times): {100 * best[1] / (n * w):.0f} %")
     print(f"load average after: {os.getloadavg()}")
 
 
