@@ -76,6 +76,7 @@ def test_every_figure_of_the_contents_has_its_section():
         "numbers",
         "ch5",
         "ch6",
+        "ride",
         "runtime",
         "num-static",
         "num-sweeps",
