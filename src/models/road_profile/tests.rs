@@ -1,6 +1,6 @@
 use super::*;
 use crate::model::NoLog;
-use crate::physics::road::{Iso8608Spec, RandomProfile, RoadClass};
+use crate::physics::road::{Iso8608Spec, RandomProfile, RoadClass, TabulatedProfile};
 
 fn experiment() -> Experiment {
     Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: None, resource_dir: None }
@@ -28,7 +28,8 @@ fn run(v: &Values, ders: &[f64], n: usize, h: f64) -> (RoadProfile, Values) {
 }
 
 /// The default: class D from seed 1 under the thesis vehicle's wheel spacing, against the
-/// profile's direct sum at x_start + x − offset[i].
+/// profile's direct sum at x_start + x − offset[i], within the tabulation's stated error bound
+/// (the FMU evaluates the tabulated profile: `TabulatedProfile`).
 #[test]
 fn random_profile_at_each_offset() {
     let mut v = values();
@@ -38,13 +39,15 @@ fn random_profile_at_each_offset() {
     let (m, out) = run(&v, &ders, 250, 2e-3);
     let x = 10.0 * 0.5;
     let p = RandomProfile::new(Iso8608Spec::class(RoadClass::D, 9)).unwrap();
+    let (ey, ed) = TabulatedProfile::new(p.clone()).error_bound();
+    assert!(ey < 2e-9 && ed < 1e-6, "{ey:e} {ed:e}");
     for i in 0..N_POINTS {
         let (y, s) = p.eval(3.0 + x - v.reals[real::OFFSET[i]]);
-        assert!((out.reals[real::Y_R[i]] - y).abs() < 1e-12, "point {}", i + 1);
-        assert!((out.reals[real::DY_R[i]] - s).abs() < 1e-10, "point {}", i + 1);
+        assert!((out.reals[real::Y_R[i]] - y).abs() <= ey + 1e-12, "point {}", i + 1);
+        assert!((out.reals[real::DY_R[i]] - s).abs() <= ed + 1e-10, "point {}", i + 1);
         // The time rate at 10 m/s.
         let rate = m.output_derivative(var(real::Y_R[i]), &out).unwrap();
-        assert!((rate - 10.0 * s).abs() < 1e-9, "point {}", i + 1);
+        assert!((rate - 10.0 * s).abs() <= 10.0 * ed + 1e-9, "point {}", i + 1);
     }
 }
 

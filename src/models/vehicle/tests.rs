@@ -674,10 +674,11 @@ fn a_driver_off_the_hull_is_an_error_naming_it() {
     }
 }
 /// terrain.kind = random: wheel i sees the profile at x_start + x − (L_i − L_1), evaluated here
-/// by the profile's direct sum (not the shared-harmonic evaluation the FMU uses).
+/// by the profile's direct sum (not the tabulated profile the FMU uses), within the tabulation's
+/// stated error bound.
 #[test]
 fn random_terrain_under_each_wheel_at_its_spacing() {
-    use crate::physics::road::{Iso8608Spec, RandomProfile, RoadClass};
+    use crate::physics::road::{Iso8608Spec, RandomProfile, RoadClass, TabulatedProfile};
     let mut v = values();
     v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::RANDOM;
     v.integers[integer::TERRAIN_ISO_CLASS] = 4;
@@ -686,13 +687,15 @@ fn random_terrain_under_each_wheel_at_its_spacing() {
     v.reals[real::V_X] = 10.0;
     let (m, out) = run(&v, 0.5, 1e-3);
     let p = RandomProfile::new(Iso8608Spec::class(RoadClass::D, 77)).unwrap();
+    let (ey, _) = TabulatedProfile::new(p.clone()).error_bound();
+    assert!(ey < 2e-9, "{ey:e}");
     let x = out.reals[real::X];
     assert!((x - 5.0).abs() < 1e-9);
     let l = real::STATION_L.map(|s| v.reals[s]);
     for i in 0..N_STATIONS {
         let want = p.eval(12.5 + x - (l[i] - l[0])).0;
         let got = out.reals[real::WHEEL_Y_R[i]];
-        assert!((got - want).abs() < 1e-12, "wheel {}: {got} vs {want}", i + 1);
+        assert!((got - want).abs() <= ey + 1e-12, "wheel {}: {got} vs {want}", i + 1);
     }
     assert!(m.state().iter().all(|y| y.is_finite()));
 }
