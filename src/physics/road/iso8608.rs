@@ -12,7 +12,8 @@
 //! evenly over the octaves, N/8 per octave for the default band (0.011–2.83 cycles/m, 8
 //! octaves): a relative resolution Δn/n = (n_max/n_min)^{1/N} − 1, 2.2 % for N = 256.
 //! Cost: one sin_cos per harmonic and distance; [`ProfileAtOffsets`] shares it between the
-//! wheels (one sin_cos and per wheel one complex rotation per harmonic).
+//! wheels (one sin_cos and per wheel one complex rotation per harmonic). The FMUs evaluate the
+//! cheaper tabulated form, [`super::TabulatedProfile`] (exact nodes, cubic Hermite between).
 //!
 //! Reproducible from a u64 seed on every platform: the ChaCha20 key stream with the seed's
 //! little-endian bytes as key, its u64 words mapped to [0, 1) by their top 53 bits.
