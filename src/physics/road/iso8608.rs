@@ -12,7 +12,8 @@
 //! evenly over the octaves, N/8 per octave for the default band (0.011–2.83 cycles/m, 8
 //! octaves): a relative resolution Δn/n = (n_max/n_min)^{1/N} − 1, 2.2 % for N = 256.
 //! Cost: one sin_cos per harmonic and distance; [`ProfileAtOffsets`] shares it between the
-//! wheels (one sin_cos and per wheel one complex rotation per harmonic).
+//! wheels (one sin_cos and per wheel one complex rotation per harmonic). The FMUs evaluate the
+//! cheaper tabulated form, [`super::TabulatedProfile`] (exact nodes, cubic Hermite between).
 //!
 //! Reproducible from a u64 seed on every platform: the ChaCha20 key stream with the seed's
 //! little-endian bytes as key, its u64 words mapped to [0, 1) by their top 53 bits.
@@ -188,6 +189,21 @@ impl RandomProfile {
     /// The harmonics' spatial frequencies n_k (cycles/m).
     pub fn frequencies(&self) -> impl Iterator<Item = f64> + '_ {
         self.k.iter().map(|k| k / (2.0 * PI))
+    }
+
+    /// 2π n_k (rad/m) of every harmonic.
+    pub fn wavenumbers(&self) -> impl Iterator<Item = f64> + '_ {
+        self.k.iter().copied()
+    }
+
+    /// A_k (m) of every harmonic.
+    pub fn amplitudes(&self) -> impl Iterator<Item = f64> + '_ {
+        self.a.iter().copied()
+    }
+
+    /// φ_k (rad) of every harmonic.
+    pub fn phases(&self) -> impl Iterator<Item = f64> + '_ {
+        self.phi.iter().copied()
     }
 
     /// The profile averaged over a contact length `l` (m) centred on the contact point,
