@@ -22,7 +22,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from .fmpy_internals import FMICallException, RealReader, RealWriter, callbacks
+from .fmpy_internals import FMICallException, RealReader, RealWriter, Stepper, callbacks
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
@@ -239,6 +239,7 @@ class Instance:
         self.fmu.instantiate(callbacks=self._callbacks.structure, loggingOn=False)
         self._enable_warnings()
         self._fresh = True
+        self._stepper = Stepper(self.fmu)
         self.time = 0.0
 
     WARNING_CATEGORIES = ("logStatusError", "logStatusWarning")
@@ -342,7 +343,7 @@ class Instance:
 
     def step(self, t: float, h: float) -> None:
         try:
-            self.fmu.doStep(t, h)
+            self._stepper.step(t, h)
         except FMICallException as e:
             raise SimulationError(f"doStep at t = {t:.6g} s, h = {h:.3g} s failed: {e}", self.messages) from None
         self.time = t + h
