@@ -37,6 +37,12 @@ impl BaseMotion for Base {
             Base::Inputs(_) => None,
         }
     }
+    fn jerk(&self, t: f64) -> f64 {
+        match self {
+            Base::Analytic(e) => e.jerk(t),
+            Base::Inputs(l) => l.jerk(t),
+        }
+    }
 }
 
 // Unboxed on purpose: the state is copied into the FMU state image and read every step.

@@ -15,9 +15,6 @@ pub mod gen {
     include!(concat!(env!("OUT_DIR"), "/SprungMass.rs"));
 }
 
-/// Time step of the central differences of `output_derivative`, s.
-const DT_DER: f64 = 1e-7;
-
 /// Every output at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Outputs {
@@ -143,29 +140,33 @@ impl Model for SprungMass {
         v[r::A] = o.strut.a;
     }
 
+    /// Exact: the body's rates are its own state derivatives (ż_p = v_p, v̇_p = a_p, ȧ_p = Ḟ/M
+    /// with Ḟ the force's rate over the step), the base's those of its closed form (or of the
+    /// base inputs along their derivatives), and the strut's motion their difference. At the
+    /// excitation's start (the harmonic's velocity jumps there) they are right-sided, like the
+    /// motion itself.
     fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
         use gen::real as r;
-        let pick = |o: &Outputs| -> Option<f64> {
-            Some(match var.slot {
-                r::Z_P => o.body.z_p,
-                r::V_P => o.body.v_p,
-                r::A_P => o.a_p,
-                r::Z_BASE => o.base.z,
-                r::V_BASE => o.base.v,
-                r::A_BASE => o.base.a,
-                r::S => o.strut.s,
-                r::V => o.strut.v,
-                r::A => o.strut.a,
-                _ => return None,
-            })
-        };
         let u = self.inputs_now(values);
-        // At the excitation's start (the harmonic's velocity jumps there) the motion is
-        // right-continuous: a forward difference gives the derivative that holds over the step.
-        let starts_now =
-            self.excitation.is_some_and(|e| e.next_breakpoint(self.t - DT_DER).is_some_and(|b| b <= self.t));
-        let back = if starts_now { 0.0 } else { -DT_DER };
-        Some((pick(&self.eval(u, DT_DER))? - pick(&self.eval(u, back))?) / (DT_DER - back))
+        let der = self.held.der;
+        let o = self.eval(u, 0.0);
+        let (dz_o, dv_o, da_o) = match &self.excitation {
+            Some(e) => (o.base.v, o.base.a, e.jerk(self.t)),
+            None => (u[2], u[3], der[3]),
+        };
+        let da_p = der[0] / self.body.m;
+        Some(match var.slot {
+            r::Z_P => o.body.v_p,
+            r::V_P => o.a_p,
+            r::A_P => da_p,
+            r::Z_BASE => dz_o,
+            r::V_BASE => dv_o,
+            r::A_BASE => da_o,
+            r::S => dz_o - o.body.v_p,
+            r::V => dv_o - o.a_p,
+            r::A => da_o - da_p,
+            _ => return None,
+        })
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -19,6 +19,8 @@ pub trait BaseMotion {
     fn next_breakpoint(&self, _t: f64) -> Option<f64> {
         None
     }
+    /// Jerk da/dt at `t` (m/s³), right-sided at breakpoints like [`BaseMotion::at`].
+    fn jerk(&self, t: f64) -> f64;
 }
 
 /// The analytic excitations; each is zero before its start time `t_0` (s).
@@ -83,6 +85,32 @@ impl BaseMotion for Excitation {
     fn next_breakpoint(&self, t: f64) -> Option<f64> {
         self.t_0().filter(|&t_0| t_0 > t)
     }
+
+    fn jerk(&self, t: f64) -> f64 {
+        let tau = match self.t_0() {
+            Some(t_0) if t >= t_0 => t - t_0,
+            _ => return 0.0,
+        };
+        match *self {
+            Excitation::None => 0.0,
+            Excitation::RoundedStep { z, nu, omega_o, .. } => {
+                // d/dτ of a = Z w² e^(−wτ) (1 − wτ), eq. (3.5) differentiated thrice.
+                let w = nu * omega_o;
+                z * w * w * w * (-w * tau).exp() * (w * tau - 2.0)
+            }
+            Excitation::RoundedPulse { z, nu, omega_o, .. } => {
+                // d/dτ of a = c w² (2 − 4x + x²), c = Z (e²/4) e^(−x), x = wτ (eq. 3.6, N9).
+                let w = nu * omega_o;
+                let x = w * tau;
+                let c = z * std::f64::consts::E.powi(2) / 4.0 * (-x).exp();
+                c * w * w * w * (-x * x + 6.0 * x - 6.0)
+            }
+            Excitation::Harmonic { z, f, .. } => {
+                let w = 2.0 * std::f64::consts::PI * f;
+                -z * w * w * w * (w * tau).cos()
+            }
+        }
+    }
 }
 
 /// A base motion given as values and first derivatives at `t_c`, extrapolated linearly
@@ -105,6 +133,11 @@ impl BaseMotion for LinearBase {
             a: self.at_c.a + self.der.a * dt,
         }
     }
+
+    #[inline]
+    fn jerk(&self, _t: f64) -> f64 {
+        self.der.a
+    }
 }
 
 #[cfg(test)]
@@ -119,6 +152,9 @@ mod tests {
         let x = e.at(t);
         assert!(((p.z - m.z) / (2.0 * h) - x.v).abs() < 1e-6 * v_ref, "v at {t}");
         assert!(((p.v - m.v) / (2.0 * h) - x.a).abs() < 1e-6 * a_ref, "a at {t}");
+        // The jerk against the difference of a; its scale a_ref times the rate a_ref / v_ref.
+        let j_ref = a_ref * a_ref / v_ref;
+        assert!(((p.a - m.a) / (2.0 * h) - e.jerk(t)).abs() < 1e-6 * j_ref, "jerk at {t}");
     }
 
     #[test]

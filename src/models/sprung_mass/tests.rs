@@ -188,3 +188,41 @@ fn unknown_force_extrapolation_code_is_refused_by_name() {
     let e = SprungMass::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
     assert!(e.to_string().contains("F_extrapolation = 3") && e.to_string().contains("linear"), "{e}");
 }
+
+#[test]
+fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
+    // Mid-run on each excitation (and the base inputs moving along their derivatives), under a
+    // force ramp given with its derivative: every output's derivative against the central
+    // difference of the closed-form motion over ±0.1 µs.
+    let (k, m) = (600.0, 500.0);
+    for kind in [1, 2, 3, 4] {
+        let mut v = values();
+        v.integers[gen::integer::EXCITATION_KIND] = kind;
+        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02, -0.3, 4.0);
+        let model = run(&mut v, 7, 0.01, |t| m * 9.81 + k * t, k);
+        let held = model.held;
+        let u = model.inputs_now(&v);
+        let dt = 1e-7;
+        let (p, q) = (model.eval(u, dt), model.eval(u, -dt));
+        let picks: [(&str, fn(&Outputs) -> f64); 9] = [
+            ("z_p", |o| o.body.z_p),
+            ("v_p", |o| o.body.v_p),
+            ("a_p", |o| o.a_p),
+            ("z_base", |o| o.base.z),
+            ("v_base", |o| o.base.v),
+            ("a_base", |o| o.base.a),
+            ("s", |o| o.strut.s),
+            ("v", |o| o.strut.v),
+            ("a", |o| o.strut.a),
+        ];
+        for (name, pick) in picks {
+            let var = gen::INFO.variables.iter().find(|x| x.name == name).unwrap();
+            let exact = model.output_derivative(var, &v).unwrap();
+            let fd = (pick(&p) - pick(&q)) / (2.0 * dt);
+            assert!((exact - fd).abs() < 1e-6 * (1.0 + fd.abs()), "kind {kind} {name}: {exact} vs {fd}");
+        }
+        // The force's rate reaches the body's jerk: ȧ_p = Ḟ/M.
+        let var = gen::INFO.variables.iter().find(|x| x.name == "a_p").unwrap();
+        assert_eq!(model.output_derivative(var, &v).unwrap(), held.der[0] / m);
+    }
+}
