@@ -189,6 +189,9 @@ fn unknown_force_extrapolation_code_is_refused_by_name() {
     assert!(e.to_string().contains("F_extrapolation = 3") && e.to_string().contains("linear"), "{e}");
 }
 
+/// One output of the motion.
+type Pick = fn(&Outputs) -> f64;
+
 #[test]
 fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
     // Mid-run on each excitation (and the base inputs moving along their derivatives), under a
@@ -204,7 +207,7 @@ fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
         let u = model.inputs_now(&v);
         let dt = 1e-7;
         let (p, q) = (model.eval(u, dt), model.eval(u, -dt));
-        let picks: [(&str, fn(&Outputs) -> f64); 9] = [
+        let picks: [(&str, Pick); 9] = [
             ("z_p", |o| o.body.z_p),
             ("v_p", |o| o.body.v_p),
             ("a_p", |o| o.a_p),
