@@ -230,3 +230,48 @@ def test_road_profile_fmu_drives_the_vehicle(master, tmp_path):
         assert max(abs(z) for z in road) > 1e-3  # a rough road
         assert max_abs_diff_lagged(wheel, road, 1) < 1e-15
     assert max(abs(z) for z in r["vehicle::y_h"]) > 1e-4
+
+
+@pytest.mark.parametrize("mode", [1, 2], ids=["throttle_input", "speed_control"])
+def test_driveline_drives_as_its_mode_selects(master, mode, tmp_path):
+    """Driveline from rest. mode = throttle_input (1) with the default throttle_command 0: no
+    traction, and at rest the rolling resistance is zero (it saturates with v/v_eps), so the
+    vehicle stays exactly at rest. mode = speed_control (2, the default): the schedule's ramp
+    v_ref = min(a_ref t, v_target) (1 m/s2 up to 6.94 m/s) is followed by the PI controller."""
+    r = run(
+        master,
+        {
+            "steps": 600,
+            "models": {"driveline": fmu_path("Driveline")},
+            "integers": {"driveline::mode": mode},
+            "observe": ["driveline::v_x", "driveline::x", "driveline::v_ref"],
+        },
+        tmp_path,
+    )
+    t = np.array(r["time"])
+    v_x, v_ref = np.array(r["driveline::v_x"]), np.array(r["driveline::v_ref"])
+    if mode == 1:
+        assert np.all(v_x == 0.0) and np.all(np.array(r["driveline::x"]) == 0.0)
+    else:
+        assert np.max(np.abs(v_ref - np.minimum(t, 6.94))) < 1e-12
+        # The vehicle accelerates all along and, 3 s in, is within 10 % of the ramp.
+        assert np.all(np.diff(v_x) > 0) and v_x[-1] > 0.9 * v_ref[-1]
+
+
+def test_road_profile_gives_the_terrain_its_kind_selects(master, tmp_path):
+    """RoadProfile's terrain.kind = harmonic (3): every contact point sees terrain.Y
+    sin(2 pi terrain.f t) from t = 0, in phase (the item's definition)."""
+    Y, f = 0.03, 1.5
+    r = run(
+        master,
+        {
+            "models": {"road": fmu_path("RoadProfile")},
+            "integers": {"road::terrain.kind": 3},
+            "reals": {"road::terrain.Y": Y, "road::terrain.f": f},
+            "observe": [f"road::y_R[{i}]" for i in (1, 3, 5)],
+        },
+        tmp_path,
+    )
+    expected = [Y * math.sin(2 * math.pi * f * t) for t in r["time"]]
+    for i in (1, 3, 5):
+        assert max_abs_diff(r[f"road::y_R[{i}]"], expected) < 1e-12
