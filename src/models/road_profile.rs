@@ -10,7 +10,7 @@
 //! rate), which a master passes on as the vehicle's input derivative.
 
 use crate::model::{state_bytes, Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo};
-use crate::models::groups::{self, invalid_item};
+use crate::models::groups;
 use crate::physics::vehicle::geometry::N_STATIONS;
 use crate::physics::vehicle::terrain::{RoadInput, Terrain};
 
@@ -68,17 +68,11 @@ impl Model for RoadProfile {
     }
 
     fn initialize(values: &Values, experiment: &Experiment, _log: &mut dyn Log) -> Result<Self, ModelError> {
-        let from_distance = match values.integers[integer::X_SOURCE] {
-            enums::xsource::SPEED => false,
-            enums::xsource::DISTANCE => true,
-            code => {
-                return Err(invalid_item(
-                    groups::integer_name(&gen::INFO, integer::X_SOURCE),
-                    code,
-                    &[(enums::xsource::SPEED, "speed"), (enums::xsource::DISTANCE, "distance")],
-                ))
-            }
-        };
+        let from_distance = groups::choose(
+            groups::integer_name(&gen::INFO, integer::X_SOURCE),
+            values.integers[integer::X_SOURCE],
+            &[(enums::xsource::SPEED, "speed", false), (enums::xsource::DISTANCE, "distance", true)],
+        )?;
         let offsets = real::OFFSET.map(|s| values.reals[s]);
         if let Some(i) = offsets.iter().position(|o| !o.is_finite()) {
             return Err(groups::invalid(groups::real_name(&gen::INFO, real::OFFSET[i]), offsets[i], "finite (m)"));

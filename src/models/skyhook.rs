@@ -4,7 +4,7 @@
 //! its end (`fmi2SetRealInputDerivatives`) until the host sets new ones.
 
 use crate::model::{Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo};
-use crate::models::groups::{invalid, invalid_item};
+use crate::models::groups::{choose, invalid};
 use crate::models::strut::HeldInputs;
 use crate::physics::skyhook::{Law, SkyhookParams, Variant};
 
@@ -68,37 +68,24 @@ impl Model for Skyhook {
 
     fn initialize(values: &Values, _experiment: &Experiment, _log: &mut dyn Log) -> Result<Self, ModelError> {
         use gen::enums::{control_law, control_variant};
-        let law_code = values.integers[gen::integer::MODE];
-        let law = match law_code {
-            control_law::PASSIVE => Law::Passive,
-            control_law::SKYHOOK => Law::Skyhook,
-            control_law::GROUNDHOOK => Law::Groundhook,
-            control_law::HYBRID => Law::Hybrid,
-            _ => {
-                return Err(invalid_item(
-                    "mode",
-                    law_code,
-                    &[
-                        (control_law::PASSIVE, "passive"),
-                        (control_law::SKYHOOK, "skyhook"),
-                        (control_law::GROUNDHOOK, "groundhook"),
-                        (control_law::HYBRID, "hybrid"),
-                    ],
-                ))
-            }
-        };
-        let variant_code = values.integers[gen::integer::VARIANT];
-        let variant = match variant_code {
-            control_variant::ON_OFF => Variant::OnOff,
-            control_variant::CONTINUOUS => Variant::Continuous,
-            _ => {
-                return Err(invalid_item(
-                    "variant",
-                    variant_code,
-                    &[(control_variant::ON_OFF, "on_off"), (control_variant::CONTINUOUS, "continuous")],
-                ))
-            }
-        };
+        let law = choose(
+            "mode",
+            values.integers[gen::integer::MODE],
+            &[
+                (control_law::PASSIVE, "passive", Law::Passive),
+                (control_law::SKYHOOK, "skyhook", Law::Skyhook),
+                (control_law::GROUNDHOOK, "groundhook", Law::Groundhook),
+                (control_law::HYBRID, "hybrid", Law::Hybrid),
+            ],
+        )?;
+        let variant = choose(
+            "variant",
+            values.integers[gen::integer::VARIANT],
+            &[
+                (control_variant::ON_OFF, "on_off", Variant::OnOff),
+                (control_variant::CONTINUOUS, "continuous", Variant::Continuous),
+            ],
+        )?;
         let r = &values.reals;
         let params = SkyhookParams {
             law,

@@ -11,9 +11,8 @@
 //! grid Δn repeats every 1/Δn: 91 m for Δn = 0.011); and the log grid spends the harmonics
 //! evenly over the octaves, N/8 per octave for the default band (0.011–2.83 cycles/m, 8
 //! octaves): a relative resolution Δn/n = (n_max/n_min)^{1/N} − 1, 2.2 % for N = 256.
-//! Cost: one sin_cos per harmonic and distance; [`ProfileAtOffsets`] shares it between the
-//! wheels (one sin_cos and per wheel one complex rotation per harmonic). The FMUs evaluate the
-//! cheaper tabulated form, [`super::TabulatedProfile`] (exact nodes, cubic Hermite between).
+//! Cost: one sin_cos per harmonic and distance. The FMUs evaluate the cheaper tabulated form,
+//! [`super::TabulatedProfile`] (exact nodes, cubic Hermite between, shared by the wheels).
 //!
 //! Reproducible from a u64 seed on every platform: the ChaCha20 key stream with the seed's
 //! little-endian bytes as key, its u64 words mapped to [0, 1) by their top 53 bits.
@@ -263,55 +262,6 @@ impl RoadProfile for RandomProfile {
     }
 }
 
-/// A random profile evaluated at several contact points that trail a reference point by fixed
-/// offsets L_i (m): point i sees y(x − L_i). Per harmonic, e^{j(k x + φ)} once and its rotation
-/// by e^{−j k L_i} per point: N sin_cos + 6 N P multiply–adds for P points.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ProfileAtOffsets {
-    profile: RandomProfile,
-    offsets: Vec<f64>,
-    /// cos(k L_i), sin(k L_i), harmonic-major: [k][i].
-    rot: Vec<(f64, f64)>,
-}
-
-impl ProfileAtOffsets {
-    pub fn new(profile: RandomProfile, offsets: &[f64]) -> Self {
-        let mut rot = Vec::with_capacity(profile.k.len() * offsets.len());
-        for k in &profile.k {
-            for l in offsets {
-                let (s, c) = (k * l).sin_cos();
-                rot.push((c, s));
-            }
-        }
-        ProfileAtOffsets { profile, offsets: offsets.to_vec(), rot }
-    }
-
-    pub fn offsets(&self) -> &[f64] {
-        &self.offsets
-    }
-
-    pub fn profile(&self) -> &RandomProfile {
-        &self.profile
-    }
-
-    /// y(x − L_i) into `y[i]`, dy/dx(x − L_i) into `dy[i]` (slices of len = number of offsets).
-    pub fn eval(&self, x: f64, y: &mut [f64], dy: &mut [f64]) {
-        let p = self.offsets.len();
-        y[..p].fill(0.0);
-        dy[..p].fill(0.0);
-        let pr = &self.profile;
-        for (h, ((k, a), phi)) in pr.k.iter().zip(&pr.a).zip(&pr.phi).enumerate() {
-            let (s, c) = (k * x + phi).sin_cos();
-            let ak = a * k;
-            for (i, (cl, sl)) in self.rot[h * p..(h + 1) * p].iter().enumerate() {
-                // cos(θ − kL) = c cl + s sl, sin(θ − kL) = s cl − c sl.
-                y[i] += a * (c * cl + s * sl);
-                dy[i] -= ak * (s * cl - c * sl);
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -360,25 +310,6 @@ mod tests {
             let (_, dy) = p.eval(x);
             assert!((fd - dy).abs() < 1e-6 * dy.abs().max(1e-3), "{fd} vs {dy}");
         }
-    }
-
-    #[test]
-    fn wheels_see_the_same_profile_at_their_offsets() {
-        let p = RandomProfile::new(Iso8608Spec::class(RoadClass::D, 3)).unwrap();
-        let l = [0.0, 0.666, 1.333, 2.0, 2.667];
-        let at = ProfileAtOffsets::new(p.clone(), &l);
-        let (mut y, mut dy) = ([0.0; 5], [0.0; 5]);
-        for x in [0.0, 5.0, 123.4, 2000.0] {
-            at.eval(x, &mut y, &mut dy);
-            for i in 0..5 {
-                let (yy, ddy) = p.eval(x - l[i]);
-                assert!((y[i] - yy).abs() < 1e-12, "{i} {x}: {} vs {yy}", y[i]);
-                assert!((dy[i] - ddy).abs() < 1e-10, "{i} {x}");
-            }
-        }
-        // Wheel i at distance x + L_i sees what wheel 1 saw at x.
-        at.eval(50.0 + l[3], &mut y, &mut dy);
-        assert!((y[3] - p.eval(50.0).0).abs() < 1e-12);
     }
 
     /// Against Simpson's rule on the unaveraged profile over [x − l/2, x + l/2].

@@ -12,7 +12,7 @@ pub mod iso8608;
 pub mod table;
 pub mod tabulated;
 
-pub use iso8608::{Iso8608Spec, ProfileAtOffsets, RandomProfile, RoadClass};
+pub use iso8608::{Iso8608Spec, RandomProfile, RoadClass};
 pub use table::{Interpolation, TableError, TableProfile};
 pub use tabulated::TabulatedProfile;
 
