@@ -13,7 +13,8 @@
 //! - [`sprung_mass`]: that rig's mass alone, the strut's partner in a co-simulation;
 //! - [`vehicle`]: the 7-DOF tracked vehicle of Ch. 4 and App. A;
 //! - [`driveline`]: the vehicle's longitudinal dynamics (companion Driveline FMU);
-//! - [`skyhook`]: semi-active damping laws for the stations (companion SkyhookController FMU).
+//! - [`skyhook`]: semi-active damping laws for the stations (companion SkyhookController FMU);
+//! - [`scalar`]: the number type of the force laws (`f64`, or a dual number for exact rates).
 
 // `!(x > 0.0)` is deliberate throughout: it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -28,6 +29,7 @@ pub mod isolator;
 pub mod orifice;
 pub mod ride;
 pub mod road;
+pub mod scalar;
 pub mod skyhook;
 pub mod sprung_mass;
 pub mod strut;
