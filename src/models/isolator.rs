@@ -9,6 +9,7 @@ use crate::physics::excitation::{BaseMotion, BaseState, Excitation, LinearBase};
 use crate::physics::isolator::{
     Isolator as IsolatorPhysics, Isolator1Dof, IsolatorCompressible, IsolatorOutputs, Spring,
 };
+use crate::physics::scalar::jet;
 use crate::physics::strut::DomainError;
 use crate::solver::{OdeSystem, Settings, SolverState};
 
@@ -83,9 +84,6 @@ pub struct Isolator {
     current: Option<IsolatorOutputs>,
 }
 
-/// Time step of the central differences of `output_derivative`, s.
-const DT_DER: f64 = 1e-7;
-
 /// An analytic excitation of amplitude |Z| beyond the strut's travel between its stops
 /// (d_1 + d_2, eq. 2.18) drives it deep into them whatever the mass does: the response is then
 /// set by the stops' linear stiffness K_s, far outside the thesis's runs (|Z| ≤ 0.1 m with
@@ -116,48 +114,54 @@ impl Isolator {
         self.held.current([r[gen::real::Z_O], r[gen::real::V_O], r[gen::real::A_O]])
     }
 
-    /// Base motion at the time of `state` shifted by `dt`, the inputs being `u` (with
-    /// derivatives `der`) when the excitation comes from them.
-    fn base_at(&self, state: &State, u: [f64; 3], der_a: f64, dt: f64) -> BaseState {
+    /// Base motion at the time of `state`, the inputs being `u` when the excitation comes from
+    /// them.
+    fn base_at(&self, state: &State, u: [f64; 3]) -> BaseState {
         match &self.excitation {
-            Some(e) => e.at(state.t() + dt),
-            None => BaseState { z: u[0] + u[1] * dt, v: u[1] + u[2] * dt, a: u[2] + der_a * dt },
+            Some(e) => e.at(state.t()),
+            None => BaseState { z: u[0], v: u[1], a: u[2] },
         }
     }
 
-    /// Outputs of the current state with the inputs of the store, moved `dt` along the
-    /// derivative.
-    fn eval(&self, values: &Values, dt: f64) -> Result<IsolatorOutputs, DomainError> {
-        self.eval_state(&self.state, self.inputs_now(values), self.held.der[2], dt)
+    /// Outputs of the current state with the inputs of the store.
+    fn eval(&self, values: &Values) -> Result<IsolatorOutputs, DomainError> {
+        self.eval_state(&self.state, self.inputs_now(values))
     }
 
-    /// Outputs of `state` with inputs `u` (see [`Isolator::base_at`]), moved `dt` along its
-    /// derivative.
-    fn eval_state(&self, state: &State, u: [f64; 3], der_a: f64, dt: f64) -> Result<IsolatorOutputs, DomainError> {
-        let b0 = self.base_at(state, u, der_a, 0.0);
-        let b = if dt == 0.0 { b0 } else { self.base_at(state, u, der_a, dt) };
+    /// Outputs of `state` with inputs `u` (see [`Isolator::base_at`]).
+    fn eval_state(&self, state: &State, u: [f64; 3]) -> Result<IsolatorOutputs, DomainError> {
+        let b = self.base_at(state, u);
         match state {
+            State::OneDof(st) => self.iso.outputs_1dof(&st.y, &b),
+            State::Compressible(st) => self.iso.outputs_compressible(&st.y, &b),
+        }
+    }
+
+    /// The time rates of the outputs now: the state moves along its own rates, the base along
+    /// (v, a, jerk), the jerk the excitation's closed form or the derivative the host set for
+    /// `a_o` (for `output_derivative`).
+    fn output_rates(&self, values: &Values) -> Result<IsolatorOutputs, DomainError> {
+        let b0 = self.base_at(&self.state, self.inputs_now(values));
+        let jerk = match &self.excitation {
+            Some(e) => e.jerk(self.state.t()),
+            None => self.held.der[2],
+        };
+        let b = b0.with_rates(jerk);
+        let o = match &self.state {
             State::OneDof(st) => {
-                let mut y = st.y;
-                if dt != 0.0 {
-                    let a = self.iso.accel_1dof(&y, &b0)?;
-                    y = [y[0] + y[1] * dt, y[1] + a * dt];
-                }
-                self.iso.outputs_1dof(&y, &b)
+                let y = st.y;
+                let a = self.iso.accel_1dof(&y, &b0)?;
+                self.iso.outputs_1dof(&[jet(y[0], y[1]), jet(y[1], a)], &b)?
             }
             State::Compressible(st) => {
-                let mut y = st.y;
-                if dt != 0.0 {
-                    let base = Base::Inputs(LinearBase { t_c: 0.0, at_c: b0, der: BaseState::default() });
-                    let mut dy = [0.0; 6];
-                    IsolatorCompressible::new(&self.iso, &base).rhs(0.0, &y, &mut dy)?;
-                    for i in 0..6 {
-                        y[i] += dy[i] * dt;
-                    }
-                }
-                self.iso.outputs_compressible(&y, &b)
+                let y = st.y;
+                let base = Base::Inputs(LinearBase { t_c: 0.0, at_c: b0, der: BaseState::default() });
+                let mut dy = [0.0; 6];
+                IsolatorCompressible::new(&self.iso, &base).rhs(0.0, &y, &mut dy)?;
+                self.iso.outputs_compressible(&std::array::from_fn(|i| jet(y[i], dy[i])), &b)?
             }
-        }
+        };
+        Ok(o.rates())
     }
 
     /// The outputs evaluated at the last step hold while the store's inputs are those the
@@ -219,7 +223,7 @@ impl Model for Isolator {
             beyond_travel,
             current: None,
         };
-        let o = model.eval(values, 0.0).map_err(|e| ModelError::error(format!("at the initial state: {e}")))?;
+        let o = model.eval(values).map_err(|e| ModelError::error(format!("at the initial state: {e}")))?;
         model.watch.update(t0, &o.strut, log);
         model.current = Some(o);
         Ok(model)
@@ -266,9 +270,7 @@ impl Model for Isolator {
                 st.integrate_to(&IsolatorCompressible::new(&self.iso, &base), &settings, t_end).map_err(solve_error)?;
             }
         }
-        let o = self
-            .eval_state(&state, end, der[2], 0.0)
-            .map_err(|e| ModelError::discard(format!("at t = {t_end} s: {e}")))?;
+        let o = self.eval_state(&state, end).map_err(|e| ModelError::discard(format!("at t = {t_end} s: {e}")))?;
         self.state = state;
         self.held = held;
         self.current = Some(o);
@@ -278,7 +280,7 @@ impl Model for Isolator {
 
     fn outputs(&self, values: &mut Values) {
         use gen::real as r;
-        let Some(o) = self.cached_outputs(values).or_else(|| self.eval(values, 0.0).ok()) else {
+        let Some(o) = self.cached_outputs(values).or_else(|| self.eval(values).ok()) else {
             return;
         };
         let design = self.iso.strut.design_flags();
@@ -308,9 +310,7 @@ impl Model for Isolator {
                 slot => groups::strut::output_at(&gen::groups::STRUT_OUTPUTS, slot, &o.strut, o.s, o.v),
             }
         };
-        let p = self.eval(values, DT_DER).ok()?;
-        let m = self.eval(values, -DT_DER).ok()?;
-        Some((pick(&p)? - pick(&m)?) / (2.0 * DT_DER))
+        pick(&self.output_rates(values).ok()?)
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -10,6 +10,7 @@ use crate::model::{
     state_bytes, Experiment, InputSignal, Log, LogCategory, Model, ModelError, ModelInfo, Values, VarInfo,
 };
 use crate::models::groups;
+use crate::physics::scalar::{jet, Scalar};
 use crate::physics::strut::{DomainError, Fluid, Strut as StrutPhysics, StrutOutputs, StrutParams};
 use crate::physics::strut_ode::{CompressibleStrutOde, LinearStrutMotion};
 use crate::solver::{Method, Settings, SolveError, SolverState};
@@ -200,37 +201,33 @@ pub struct Strut {
     watch: Watch,
 }
 
-/// Time step of the central differences of `output_derivative`, s.
-const DT_DER: f64 = 1e-7;
-
 impl Strut {
     fn inputs_now(&self, values: &Values) -> [f64; 3] {
         let r = &values.reals;
         self.held.current([r[gen::real::S], r[gen::real::V], r[gen::real::A]])
     }
 
-    /// Strut outputs at inputs `u` = (s, v, a) and internal state `x`.
-    fn eval(&self, u: [f64; 3], x: &[f64; 4]) -> Result<StrutOutputs, DomainError> {
+    /// Strut outputs at inputs `u` = (s, v, a) and internal state `x` (values, or values with
+    /// their rates).
+    fn eval<S: Scalar>(&self, u: [S; 3], x: &[S; 4]) -> Result<StrutOutputs<S>, DomainError> {
         match self.strut.params.fluid {
-            Fluid::Incompressible => self.strut.incompressible(u[0], u[1], u[2], 0.0),
+            Fluid::Incompressible => self.strut.incompressible(u[0], u[1], u[2], S::from(0.0)),
             Fluid::Compressible => self.strut.compressible(u[0], u[1], x),
         }
     }
 
-    /// Outputs `dt` seconds from now, moving the inputs along (v, a, ȧ) and the state along its
-    /// derivative (for `output_derivative`).
-    fn eval_shifted(&self, u: [f64; 3], dt: f64) -> Option<StrutOutputs> {
+    /// The time rates of the outputs now: the inputs (s, v, a) move along (v, a, ȧ), ȧ as the
+    /// host set it, and the internal state along its own rates (for `output_derivative`).
+    fn output_rates(&self, u: [f64; 3]) -> Option<StrutOutputs> {
         let a_dot = self.held.der[2];
-        let u2 = [u[0] + u[1] * dt, u[1] + u[2] * dt, u[2] + a_dot * dt];
-        let mut x = self.fluid_state.y;
+        let uj = [jet(u[0], u[1]), jet(u[1], u[2]), jet(u[2], a_dot)];
+        let y = self.fluid_state.y;
+        let mut dx = [0.0; 4];
         if self.strut.params.fluid == Fluid::Compressible {
-            let mut dx = [0.0; 4];
-            self.strut.compressible_rates(u[0], u[1], 0.0, &x, &mut dx).ok()?;
-            for i in 0..4 {
-                x[i] += dx[i] * dt;
-            }
+            self.strut.compressible_rates(u[0], u[1], 0.0, &y, &mut dx).ok()?;
         }
-        self.eval(u2, &x).ok()
+        let x = std::array::from_fn(|i| jet(y[i], dx[i]));
+        Some(self.eval(uj, &x).ok()?.rates())
     }
 
     fn write_outputs(&self, values: &mut Values, o: &StrutOutputs, u: [f64; 3]) {
@@ -349,15 +346,11 @@ impl Model for Strut {
 
     fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
         let u = self.inputs_now(values);
-        let (p, m) = (self.eval_shifted(u, DT_DER)?, self.eval_shifted(u, -DT_DER)?);
-        let pick = |o: &StrutOutputs, dt: f64| -> Option<f64> {
-            let (s, v) = (u[0] + u[1] * dt, u[1] + u[2] * dt);
-            if var.slot == gen::real::F_DYN {
-                return Some(o.f - self.strut.f_static());
-            }
-            groups::strut::output_at(&gen::groups::STRUT_OUTPUTS, var.slot, o, s, v)
-        };
-        Some((pick(&p, DT_DER)? - pick(&m, -DT_DER)?) / (2.0 * DT_DER))
+        let rates = self.output_rates(u)?;
+        if var.slot == gen::real::F_DYN {
+            return Some(rates.f_dyn);
+        }
+        groups::strut::output_at(&gen::groups::STRUT_OUTPUTS, var.slot, &rates, u[1], u[2])
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -3,12 +3,22 @@
 //! closed form. Upward positive: a positive amplitude raises the base (the thesis's z points
 //! down, so its positive step lowers the base: that is a negative amplitude here).
 
-/// Base displacement (m), velocity (m/s) and acceleration (m/s²), upward positive.
+use super::scalar::{jet, Dual64};
+
+/// Base displacement (m), velocity (m/s) and acceleration (m/s²), upward positive; over
+/// [`Dual64`] each with its time rate.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct BaseState {
-    pub z: f64,
-    pub v: f64,
-    pub a: f64,
+pub struct BaseState<S = f64> {
+    pub z: S,
+    pub v: S,
+    pub a: S,
+}
+
+impl BaseState {
+    /// The motion with its rates: z moves along v, v along a, a along `jerk` (m/s³).
+    pub fn with_rates(&self, jerk: f64) -> BaseState<Dual64> {
+        BaseState { z: jet(self.z, self.v), v: jet(self.v, self.a), a: jet(self.a, jerk) }
+    }
 }
 
 /// A prescribed base motion.

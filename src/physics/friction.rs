@@ -1,14 +1,18 @@
 //! Seal friction: ideal Coulomb friction with a narrow viscous band (eqs. 2.16, 2.17).
 
+use super::scalar::Scalar;
+
 /// Friction force (N) of magnitude `f_f` (N) opposing the relative velocity `v` (m/s), linear
 /// within the viscous band |v| < `dv_p` (m/s) (eq. 2.17). For a strut, `v` is the compression
 /// rate and the result is positive (pushing the mounts apart) while the strut shortens.
+/// Generic over the [`Scalar`]: on a dual number the rate is the active branch's (0 saturated,
+/// the band's slope inside).
 #[inline]
-pub fn seal_friction(f_f: f64, dv_p: f64, v: f64) -> f64 {
+pub fn seal_friction<S: Scalar>(f_f: f64, dv_p: f64, v: S) -> S {
     if v.abs() >= dv_p {
-        f_f * v.signum() // eq. (2.16), (2.17)
+        v.signum() * f_f // eq. (2.16), (2.17)
     } else {
-        f_f / dv_p * v // eq. (2.17): viscous band
+        v * (f_f / dv_p) // eq. (2.17): viscous band
     }
 }
 
@@ -26,7 +30,7 @@ mod tests {
             assert!((outside.abs() - 50.0).abs() < 1e-12);
         }
         assert_eq!(seal_friction(f, dv, 0.0), 0.0);
-        assert!((seal_friction(f, dv, 0.25e-3) - 12.5).abs() < 1e-12); // slope F_f/δv_p
+        assert!((seal_friction(f, dv, 0.25e-3f64) - 12.5).abs() < 1e-12); // slope F_f/δv_p
         assert_eq!(seal_friction(f, dv, 2.0), 50.0);
         assert_eq!(seal_friction(f, dv, -0.3), -50.0);
     }

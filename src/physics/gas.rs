@@ -1,6 +1,8 @@
 //! Polytropic gas spring (chamber III): static state (eqs. 2.5–2.10) and the instantaneous
 //! pressure–volume law (eqs. 2.30–2.33).
 
+use super::scalar::Scalar;
+
 /// Static state of the gas charge under a static strut load.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StaticGas {
@@ -47,15 +49,15 @@ impl GasSpring {
     /// Gas volume for a floating-piston travel `z_fp` (m, positive into the gas) from the static
     /// position (eq. 2.31).
     #[inline]
-    pub fn volume(&self, z_fp: f64) -> f64 {
-        self.v_3phi - self.a_fp * z_fp // eq. (2.31)
+    pub fn volume<S: Scalar>(&self, z_fp: S) -> S {
+        S::from(self.v_3phi) - z_fp * self.a_fp // eq. (2.31)
     }
 
     /// Absolute gas pressure at volume `v_gas` (m³, must be > 0), Pa (eq. 2.32).
     #[inline]
-    pub fn pressure(&self, v_gas: f64) -> f64 {
+    pub fn pressure<S: Scalar>(&self, v_gas: S) -> S {
         // (V3φ/V)^γ as exp(γ ln(V3φ/V)): half the cost of powf, exact (= 1) at the static point.
-        self.p_3phi * (self.gamma * (self.v_3phi / v_gas).ln()).exp() // eq. (2.30), (2.32)
+        ((S::from(self.v_3phi) / v_gas).ln() * self.gamma).exp() * self.p_3phi // eq. (2.30), (2.32)
     }
 
     /// Small-displacement gas spring rate at the static state, referred to a piston of area

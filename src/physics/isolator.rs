@@ -16,6 +16,7 @@
 
 use super::comparator::LinearComparator;
 use super::excitation::{BaseMotion, BaseState};
+use super::scalar::{Dual64, Scalar};
 use super::strut::{DomainError, Fluid, ParamError, Strut, StrutOutputs, StrutParams, G};
 use crate::solver::OdeSystem;
 use std::cell::Cell;
@@ -51,19 +52,35 @@ pub struct Isolator {
     inv_m_eff: f64,
 }
 
-/// Outputs of the isolator at one instant.
+/// Outputs of the isolator at one instant (over [`Dual64`]: each with its time rate).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct IsolatorOutputs {
+pub struct IsolatorOutputs<S = f64> {
     /// Mass displacement, velocity and acceleration, upward from static (m, m/s, m/s²).
-    pub z_p: f64,
-    pub v_p: f64,
-    pub a_p: f64,
+    pub z_p: S,
+    pub v_p: S,
+    pub a_p: S,
     /// Base motion applied.
-    pub base: BaseState,
+    pub base: BaseState<S>,
     /// Strut compression and rate (m, m/s).
-    pub s: f64,
-    pub v: f64,
-    pub strut: StrutOutputs,
+    pub s: S,
+    pub v: S,
+    pub strut: StrutOutputs<S>,
+}
+
+impl IsolatorOutputs<Dual64> {
+    /// The time rates of the outputs.
+    pub fn rates(&self) -> IsolatorOutputs {
+        let r = |d: Dual64| d.eps;
+        IsolatorOutputs {
+            z_p: r(self.z_p),
+            v_p: r(self.v_p),
+            a_p: r(self.a_p),
+            base: BaseState { z: r(self.base.z), v: r(self.base.v), a: r(self.base.a) },
+            s: r(self.s),
+            v: r(self.v),
+            strut: self.strut.rates(),
+        }
+    }
 }
 
 impl Isolator {
@@ -90,7 +107,7 @@ impl Isolator {
 
     /// Mass acceleration of the 1-DOF variants (incompressible, linear), m/s².
     #[inline]
-    pub fn accel_1dof(&self, y: &[f64; 2], b: &BaseState) -> Result<f64, DomainError> {
+    pub fn accel_1dof<S: Scalar>(&self, y: &[S; 2], b: &BaseState<S>) -> Result<S, DomainError> {
         let s = b.z - y[0];
         let v = b.v - y[1];
         match self.spring {
@@ -100,13 +117,14 @@ impl Isolator {
                 let alpha = st.params.alpha;
                 let f0 = st.incompressible_force_dyn(s, v)?;
                 // eq. (2.38) with N7: effective mass M(1 + μα²), base-inertia term of 2.37.
-                Ok((f0 + alpha * st.params.m_fp * (alpha - 1.0) * b.a) * self.inv_m_eff)
+                Ok((f0 + b.a * (alpha * st.params.m_fp * (alpha - 1.0))) * self.inv_m_eff)
             }
         }
     }
 
-    /// Outputs of the 1-DOF variants.
-    pub fn outputs_1dof(&self, y: &[f64; 2], b: &BaseState) -> Result<IsolatorOutputs, DomainError> {
+    /// Outputs of the 1-DOF variants (over dual numbers: with their rates, `y` and `b` carrying
+    /// theirs).
+    pub fn outputs_1dof<S: Scalar>(&self, y: &[S; 2], b: &BaseState<S>) -> Result<IsolatorOutputs<S>, DomainError> {
         let a_p = self.accel_1dof(y, b)?;
         let (s, v) = (b.z - y[0], b.v - y[1]);
         let strut = match self.spring {
@@ -116,8 +134,12 @@ impl Isolator {
         Ok(IsolatorOutputs { z_p: y[0], v_p: y[1], a_p, base: *b, s, v, strut })
     }
 
-    /// Outputs of the compressible variant.
-    pub fn outputs_compressible(&self, y: &[f64; 6], b: &BaseState) -> Result<IsolatorOutputs, DomainError> {
+    /// Outputs of the compressible variant (over dual numbers: with their rates).
+    pub fn outputs_compressible<S: Scalar>(
+        &self,
+        y: &[S; 6],
+        b: &BaseState<S>,
+    ) -> Result<IsolatorOutputs<S>, DomainError> {
         let (s, v) = (b.z - y[0], b.v - y[1]);
         let x = [y[2], y[3] + b.v, y[4], y[5]];
         let strut = self.strut.compressible(s, v, &x)?;

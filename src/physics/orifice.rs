@@ -1,5 +1,7 @@
 //! Damper-plate orifice flow between hydraulic chambers I and II (eqs. 2.20–2.23, 2.42, 3.9).
 
+use super::scalar::Scalar;
+
 /// The damper plate: `n` equal orifices of area `a_o` and discharge coefficient `c_d`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Orifice {
@@ -26,20 +28,20 @@ impl Orifice {
     /// Pressure drop p_1 − p_2 (Pa) that drives the volume flow `q` (m³/s, positive from chamber I
     /// to II) through the plate: turbulent law, not regularised (eq. 2.22, note N5).
     #[inline]
-    pub fn pressure_drop(&self, q: f64) -> f64 {
-        self.r_turb * q * q.abs() // eq. (2.22)
+    pub fn pressure_drop<S: Scalar>(&self, q: S) -> S {
+        q * self.r_turb * q.abs() // eq. (2.22)
     }
 
     /// Volume flow (m³/s, positive from I to II) driven by the pressure difference
     /// `dp = p_1 − p_2` (Pa): turbulent law of eq. 2.42 above Δp_t, linear below, continuous at
     /// the threshold (note N5).
     #[inline]
-    pub fn flow(&self, dp: f64) -> f64 {
+    pub fn flow<S: Scalar>(&self, dp: S) -> S {
         let a = dp.abs();
         if a >= self.dp_laminar {
-            self.k_o * a.sqrt() * dp.signum() // eq. (2.42)
+            a.sqrt() * self.k_o * dp.signum() // eq. (2.42)
         } else {
-            self.q_laminar * dp / self.dp_laminar // N5: laminar below the threshold
+            dp * self.q_laminar / self.dp_laminar // N5: laminar below the threshold
         }
     }
 
@@ -79,7 +81,7 @@ mod tests {
     #[test]
     fn flow_inverts_pressure_drop_above_threshold() {
         let o = table_2_1();
-        for &q in &[-2e-3, -1e-4, 3e-5, 5e-4, 4e-3] {
+        for &q in &[-2e-3f64, -1e-4, 3e-5, 5e-4, 4e-3] {
             let dp = o.pressure_drop(q);
             assert!(dp.abs() > o.dp_laminar);
             assert!((o.flow(dp) / q - 1.0).abs() < 1e-12, "q = {q}");

@@ -20,6 +20,7 @@ use super::bump_stop::bump_stop;
 use super::friction::seal_friction;
 use super::gas::{GasSpring, StaticGas};
 use super::orifice::Orifice;
+use super::scalar::{Dual64, Scalar};
 use std::fmt;
 
 /// Standard gravity, m/s² (note N1).
@@ -212,38 +213,68 @@ impl std::error::Error for DomainError {}
 /// Everything the FMUs report about a strut at one instant.
 ///
 /// `f = f_spring + f_damping + f_friction + f_bumpstop + f_inertia` and `f = f_static + f_dyn`.
+/// Over `f64` (the default) the values; over [`Dual64`] each value with its time rate.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct StrutOutputs {
+pub struct StrutOutputs<S = f64> {
     /// Absolute gas pressure P3, Pa.
-    pub p_gas: f64,
+    pub p_gas: S,
     /// Absolute pressure of chamber I (main piston side), Pa.
-    pub p_1: f64,
+    pub p_1: S,
     /// Absolute pressure of chamber II (floating piston side), Pa.
-    pub p_2: f64,
+    pub p_2: S,
     /// Orifice volume flow, positive from chamber I to II, m³/s.
-    pub q_orifice: f64,
+    pub q_orifice: S,
     /// Gas volume V3, m³.
-    pub v_gas: f64,
+    pub v_gas: S,
     /// Floating-piston travel relative to the cylinder from static, positive into the gas, m.
-    pub z_fp: f64,
+    pub z_fp: S,
     /// Total force on the main-piston mount (static + dynamic), N.
-    pub f: f64,
+    pub f: S,
     /// Dynamic force f − F_static, N.
-    pub f_dyn: f64,
+    pub f_dyn: S,
     /// Gas spring force A_p (P3 − P_at), N (includes the static load).
-    pub f_spring: f64,
+    pub f_spring: S,
     /// Orifice force A_p (p_1 − p_2), N.
-    pub f_damping: f64,
+    pub f_damping: S,
     /// Seal friction of the main piston plus that of the floating piston carried through the
     /// fluid (α F_cf), N.
-    pub f_friction: f64,
+    pub f_friction: S,
     /// Bump-stop force, N.
-    pub f_bumpstop: f64,
+    pub f_bumpstop: S,
     /// Floating-piston inertia carried through the fluid (and, compressible, the fluid's own
     /// compliance between the two pistons), N.
-    pub f_inertia: f64,
+    pub f_inertia: S,
     /// A hydraulic chamber's absolute pressure is below zero (note N21).
     pub cavitation: bool,
+}
+
+impl<S: Copy> StrutOutputs<S> {
+    /// Every number mapped through `f` (the flag kept).
+    pub fn map<T>(&self, f: impl Fn(S) -> T) -> StrutOutputs<T> {
+        StrutOutputs {
+            p_gas: f(self.p_gas),
+            p_1: f(self.p_1),
+            p_2: f(self.p_2),
+            q_orifice: f(self.q_orifice),
+            v_gas: f(self.v_gas),
+            z_fp: f(self.z_fp),
+            f: f(self.f),
+            f_dyn: f(self.f_dyn),
+            f_spring: f(self.f_spring),
+            f_damping: f(self.f_damping),
+            f_friction: f(self.f_friction),
+            f_bumpstop: f(self.f_bumpstop),
+            f_inertia: f(self.f_inertia),
+            cavitation: self.cavitation,
+        }
+    }
+}
+
+impl StrutOutputs<Dual64> {
+    /// The time rates of the outputs.
+    pub fn rates(&self) -> StrutOutputs {
+        self.map(|d| d.eps)
+    }
 }
 
 /// Validity conditions of a strut design under its static load: legal, but the thesis model
@@ -365,19 +396,19 @@ impl Strut {
 
     /// Bump-stop force at compression `s`, N (eq. 2.18).
     #[inline]
-    pub fn bump_stop(&self, s: f64) -> f64 {
+    pub fn bump_stop<S: Scalar>(&self, s: S) -> S {
         bump_stop(self.params.k_s, self.params.d_1, self.params.d_2, s)
     }
 
     /// Main-piston seal friction at compression rate `v`, N (eq. 2.17).
     #[inline]
-    pub fn friction_main(&self, v: f64) -> f64 {
+    pub fn friction_main<S: Scalar>(&self, v: S) -> S {
         seal_friction(self.params.f_f, self.params.dv_p, v)
     }
 
     /// Floating-piston seal friction at its relative velocity `v_fp`, N (eq. 2.17, N3).
     #[inline]
-    pub fn friction_fp(&self, v_fp: f64) -> f64 {
+    pub fn friction_fp<S: Scalar>(&self, v_fp: S) -> S {
         seal_friction(self.params.f_cf, self.params.dv_p, v_fp)
     }
 
@@ -414,54 +445,57 @@ impl Strut {
     /// Floating-piston inertia force at the main piston, α M_fp (α a − a_cyl), N
     /// (eqs. 2.27–2.29; weight neglected, N7).
     #[inline]
-    pub fn fp_inertia(&self, a: f64, a_cyl: f64) -> f64 {
+    pub fn fp_inertia<S: Scalar>(&self, a: S, a_cyl: S) -> S {
         let alpha = self.params.alpha;
-        alpha * self.params.m_fp * (alpha * a - a_cyl)
+        (a * alpha - a_cyl) * (alpha * self.params.m_fp)
     }
 
     /// Dynamic force (total − static) of the incompressible strut at compression `s` and rate
     /// `v`, without the floating-piston inertia ([`Strut::fp_inertia`]), N:
     /// A_p (P3(s) − P3φ) + C_v v|v| + F_c(v) + α F_cf(α v) + F_s(s) (eqs. 2.33–2.36, 3.9).
     #[inline]
-    pub fn incompressible_force_dyn(&self, s: f64, v: f64) -> Result<f64, DomainError> {
+    pub fn incompressible_force_dyn<S: Scalar>(&self, s: S, v: S) -> Result<S, DomainError> {
         let p = &self.params;
-        let v_gas = self.stat.v_3phi - p.a_p * s; // eqs. (2.31), (2.25): A_fp z_fp = A_p s
+        let v_gas = S::from(self.stat.v_3phi) - s * p.a_p; // eqs. (2.31), (2.25): A_fp z_fp = A_p s
         if !(v_gas > 0.0) {
+            let v_gas = v_gas.re();
             return Err(if v_gas.is_nan() { DomainError::NonFinite } else { DomainError::GasVolume { v_gas } });
         }
         let p_gas = self.gas.pressure(v_gas); // eq. (2.33)
-        Ok(p.a_p * (p_gas - self.stat.p_3phi) // gas spring about static (N1, eq. 3.19)
-            + self.c_v * v * v.abs() // eq. (2.23), (3.8)
+        Ok((p_gas - self.stat.p_3phi) * p.a_p // gas spring about static (N1, eq. 3.19)
+            + v * self.c_v * v.abs() // eq. (2.23), (3.8)
             + self.friction_main(v) // eq. (2.17)
-            + p.alpha * self.friction_fp(p.alpha * v) // eq. (2.29): F_cf through chamber II
+            + self.friction_fp(v * p.alpha) * p.alpha // eq. (2.29): F_cf through chamber II
             + self.bump_stop(s)) // eq. (2.18)
     }
 
     /// All outputs of the incompressible strut at compression `s`, rate `v`, acceleration `a`
     /// and cylinder acceleration `a_cyl` (eqs. 2.19–2.36).
-    pub fn incompressible(&self, s: f64, v: f64, a: f64, a_cyl: f64) -> Result<StrutOutputs, DomainError> {
-        if !(s.is_finite() && v.is_finite() && a.is_finite() && a_cyl.is_finite()) {
+    ///
+    /// Over dual numbers (each input with its time rate) every output carries its exact rate.
+    pub fn incompressible<S: Scalar>(&self, s: S, v: S, a: S, a_cyl: S) -> Result<StrutOutputs<S>, DomainError> {
+        if ![s, v, a, a_cyl].iter().all(|x| x.re().is_finite()) {
             return Err(DomainError::NonFinite);
         }
         let p = &self.params;
-        let z_fp = p.alpha * s; // constraint (2.25)
+        let z_fp = s * p.alpha; // constraint (2.25)
         let v_gas = self.gas.volume(z_fp); // eq. (2.31)
         if !(v_gas > 0.0) {
-            return Err(DomainError::GasVolume { v_gas });
+            return Err(DomainError::GasVolume { v_gas: v_gas.re() });
         }
         let p_gas = self.gas.pressure(v_gas); // eq. (2.32)
-        let v_fp = p.alpha * v;
+        let v_fp = v * p.alpha;
         let f_cf = self.friction_fp(v_fp);
         let f_in_fp = self.fp_inertia(a, a_cyl);
         // Floating piston, eq. (2.26)/(2.29) with the weight neglected (N7).
         let p_2 = p_gas + (f_in_fp / p.alpha + f_cf) / self.a_fp;
-        let q = p.a_p * v; // eq. (2.19): chamber I shrinks as the strut compresses
+        let q = v * p.a_p; // eq. (2.19): chamber I shrinks as the strut compresses
         let p_1 = p_2 + self.orifice.pressure_drop(q); // eq. (2.22), (2.23)
-        let f_spring = p.a_p * (p_gas - p.p_at);
-        let f_damping = p.a_p * (p_1 - p_2);
-        let f_friction = self.friction_main(v) + p.alpha * f_cf;
+        let f_spring = (p_gas - p.p_at) * p.a_p;
+        let f_damping = (p_1 - p_2) * p.a_p;
+        let f_friction = self.friction_main(v) + f_cf * p.alpha;
         let f_bumpstop = self.bump_stop(s);
-        let f_dyn = p.a_p * (p_gas - self.stat.p_3phi) + f_damping + f_friction + f_bumpstop + f_in_fp;
+        let f_dyn = (p_gas - self.stat.p_3phi) * p.a_p + f_damping + f_friction + f_bumpstop + f_in_fp;
         Ok(StrutOutputs {
             p_gas,
             p_1,
@@ -469,7 +503,7 @@ impl Strut {
             q_orifice: q,
             v_gas,
             z_fp,
-            f: self.stat.f_static + f_dyn,
+            f: f_dyn + self.stat.f_static,
             f_dyn,
             f_spring,
             f_damping,
@@ -627,28 +661,30 @@ impl Strut {
     /// Dynamic force (total − static) of the compressible strut on the main-piston mount, N:
     /// A_p (p_1 − P3φ) + F_c(v) + F_s(s) (eq. 2.40, first equation; N1).
     #[inline]
-    pub fn compressible_force_dyn(&self, s: f64, v: f64, p_1: f64) -> f64 {
-        self.params.a_p * (p_1 - self.stat.p_3phi) + self.friction_main(v) + self.bump_stop(s)
+    pub fn compressible_force_dyn<S: Scalar>(&self, s: S, v: S, p_1: S) -> S {
+        (p_1 - self.stat.p_3phi) * self.params.a_p + self.friction_main(v) + self.bump_stop(s)
     }
 
     /// All outputs of the compressible strut at compression `s`, rate `v` and internal state `x`.
-    pub fn compressible(&self, s: f64, v: f64, x: &[f64; 4]) -> Result<StrutOutputs, DomainError> {
-        if !(s.is_finite() && v.is_finite() && x.iter().all(|c| c.is_finite())) {
+    ///
+    /// Over dual numbers (inputs and state with their time rates) every output carries its rate.
+    pub fn compressible<S: Scalar>(&self, s: S, v: S, x: &[S; 4]) -> Result<StrutOutputs<S>, DomainError> {
+        if !(s.re().is_finite() && v.re().is_finite() && x.iter().all(|c| c.re().is_finite())) {
             return Err(DomainError::NonFinite);
         }
         let p = &self.params;
         let [z_fp, v_fp, p_1, p_2] = *x;
         let v_gas = self.gas.volume(z_fp);
         if !(v_gas > 0.0) {
-            return Err(DomainError::GasVolume { v_gas });
+            return Err(DomainError::GasVolume { v_gas: v_gas.re() });
         }
         let p_gas = self.gas.pressure(v_gas);
-        let f_spring = p.a_p * (p_gas - p.p_at);
-        let f_damping = p.a_p * (p_1 - p_2);
-        let f_cf = p.alpha * self.friction_fp(v_fp);
+        let f_spring = (p_gas - p.p_at) * p.a_p;
+        let f_damping = (p_1 - p_2) * p.a_p;
+        let f_cf = self.friction_fp(v_fp) * p.alpha;
         let f_friction = self.friction_main(v) + f_cf;
         let f_bumpstop = self.bump_stop(s);
-        let f_inertia = p.a_p * (p_2 - p_gas) - f_cf;
+        let f_inertia = (p_2 - p_gas) * p.a_p - f_cf;
         let f_dyn = self.compressible_force_dyn(s, v, p_1);
         Ok(StrutOutputs {
             p_gas,
@@ -657,7 +693,7 @@ impl Strut {
             q_orifice: self.orifice.flow(p_1 - p_2),
             v_gas,
             z_fp,
-            f: self.stat.f_static + f_dyn,
+            f: f_dyn + self.stat.f_static,
             f_dyn,
             f_spring,
             f_damping,
@@ -775,7 +811,7 @@ mod tests {
     #[test]
     fn incompressible_static_point_is_force_free_and_consistent() {
         let s = table();
-        let o = s.incompressible(0.0, 0.0, 0.0, 0.0).unwrap();
+        let o = s.incompressible(0.0f64, 0.0, 0.0, 0.0).unwrap();
         assert_eq!(o.f_dyn, 0.0);
         assert_eq!(o.f, 4905.0);
         assert_eq!(o.p_gas, 918_800.0);
@@ -919,7 +955,7 @@ mod tests {
     fn compressible_outputs_decompose_force() {
         let p = StrutParams { fluid: Fluid::Compressible, f_cf: 20.0, ..Default::default() };
         let s = Strut::new(&p, 4905.0).unwrap().0;
-        let x = [0.01, 0.2, 1.2e6, 1.1e6];
+        let x = [0.01f64, 0.2, 1.2e6, 1.1e6];
         let o = s.compressible(0.012, 0.25, &x).unwrap();
         let sum = o.f_spring + o.f_damping + o.f_friction + o.f_bumpstop + o.f_inertia;
         assert!((o.f - sum).abs() < 1e-8);

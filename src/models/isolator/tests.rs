@@ -291,3 +291,81 @@ fn strut_design_outputs_in_the_isolator() {
     run(&mut v, 0.02, 0.01, |_, _| {});
     assert!(v.booleans[b::STRUT_PRECHARGE_ABOVE_STATIC] && !v.booleans[b::STRUT_STOP_BEYOND_GAS]);
 }
+
+/// Every real output's derivative against a central difference of the outputs along the
+/// simulated trajectory: two steps of `eps` either side of t = 0.83 s of a 1 Hz, 5 cm harmonic
+/// base motion, analytic or fed through the inputs with their derivatives.
+fn output_derivatives_match_the_trajectory(spring: i32, fluid: i32, from_inputs: bool) {
+    use crate::model::{Causality, Experiment, VarType};
+    use gen::real as r;
+    let mut v = values();
+    v.integers[gen::integer::SPRING] = spring;
+    v.integers[gen::integer::STRUT_FLUID] = fluid;
+    v.reals[r::STRUT_F_CF] = 20.0;
+    v.integers[gen::integer::EXCITATION_KIND] =
+        if from_inputs { gen::enums::excitation_kind::INPUT } else { gen::enums::excitation_kind::HARMONIC };
+    v.reals[r::EXCITATION_Z] = 0.05;
+    v.reals[r::EXCITATION_F] = 1.0;
+    let exc = Excitation::Harmonic { z: 0.05, f: 1.0, t_0: 0.0 };
+    let tight = Experiment { tolerance: 1e-12, ..experiment() };
+    let mut m = Isolator::initialize(&v, &tight, &mut Capture::default()).unwrap();
+    let set = |t: f64, v: &mut Values, ders: &mut [f64]| {
+        let b = exc.at(t);
+        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (b.z, b.v, b.a);
+        (ders[r::Z_O], ders[r::V_O], ders[r::A_O]) = (b.v, b.a, exc.jerk(t));
+    };
+    let mut ders = vec![0.0; v.reals.len()];
+    let mut step = |m: &mut Isolator, v: &mut Values, t: f64, h: f64| {
+        set(t, v, &mut ders);
+        let inputs = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
+        m.do_step(t, h, &v.clone(), &inputs, &mut Capture::default()).unwrap();
+        m.outputs(v);
+    };
+    let (t_1, eps) = (0.83f64, 1e-6);
+    let mut t = 0.0;
+    while t < t_1 - eps - 1e-12 {
+        // Fine steps at the end: the inputs' linear extrapolation then jumps by nanometres.
+        let h = (t_1 - eps - t).min(if t < t_1 - 0.02 { 0.01 } else { 1e-4 });
+        step(&mut m, &mut v, t, h);
+        t += h;
+    }
+    let outputs: Vec<_> =
+        gen::INFO.variables.iter().filter(|x| x.causality == Causality::Output && x.ty == VarType::Real).collect();
+    let read = |v: &Values| outputs.iter().map(|x| v.reals[x.slot]).collect::<Vec<_>>();
+    // The outputs at t_1 − eps with the inputs set exactly there.
+    let mut unused = vec![0.0; v.reals.len()];
+    set(t, &mut v, &mut unused);
+    m.outputs(&mut v);
+    let before = read(&v);
+    step(&mut m, &mut v, t, eps);
+    let exact: Vec<f64> = outputs.iter().map(|x| m.output_derivative(x, &v).unwrap()).collect();
+    step(&mut m, &mut v, t_1, eps);
+    let after = read(&v);
+    for (i, x) in outputs.iter().enumerate() {
+        let fd = (after[i] - before[i]) / (2.0 * eps);
+        let scale = exact[i].abs().max(1e-6 * before[i].abs() / eps);
+        assert!((exact[i] - fd).abs() <= 2e-5 * scale, "{}: exact {} against difference {fd}", x.name, exact[i]);
+    }
+    assert!(exact.iter().filter(|d| d.abs() > 0.1).count() >= 8, "{exact:?}");
+}
+
+#[test]
+fn output_derivatives_are_exact_incompressible() {
+    use gen::enums::{fluid, spring};
+    output_derivatives_match_the_trajectory(spring::HYDROPNEUMATIC, fluid::INCOMPRESSIBLE, false);
+    output_derivatives_match_the_trajectory(spring::HYDROPNEUMATIC, fluid::INCOMPRESSIBLE, true);
+}
+
+#[test]
+fn output_derivatives_are_exact_compressible() {
+    use gen::enums::{fluid, spring};
+    output_derivatives_match_the_trajectory(spring::HYDROPNEUMATIC, fluid::COMPRESSIBLE, false);
+    output_derivatives_match_the_trajectory(spring::HYDROPNEUMATIC, fluid::COMPRESSIBLE, true);
+}
+
+#[test]
+fn output_derivatives_are_exact_linear_spring() {
+    use gen::enums::{fluid, spring};
+    output_derivatives_match_the_trajectory(spring::LINEAR, fluid::INCOMPRESSIBLE, false);
+    output_derivatives_match_the_trajectory(spring::LINEAR, fluid::INCOMPRESSIBLE, true);
+}

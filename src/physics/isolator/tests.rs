@@ -238,7 +238,7 @@ fn comparator_static_natural_frequency() {
 #[test]
 fn outputs_are_consistent_with_the_equation_of_motion() {
     let i = iso(Fluid::Incompressible, Spring::Hydropneumatic, |p| p.alpha = 1.5);
-    let b = BaseState { z: 0.01, v: 0.2, a: 3.0 };
+    let b: BaseState = BaseState { z: 0.01, v: 0.2, a: 3.0 };
     let o = i.outputs_1dof(&[-0.005, -0.1], &b).unwrap();
     // M a_p equals the strut's dynamic force, with the floating piston's inertia included.
     assert!((500.0 * o.a_p - o.strut.f_dyn).abs() < 1e-9, "{} vs {}", 500.0 * o.a_p, o.strut.f_dyn);
