@@ -13,9 +13,35 @@
 pub use num_dual::{Dual64, DualNum, DualStruct};
 
 /// `f64` or a dual number over `f64`.
-pub trait Scalar: DualNum<Primitive = f64> + Copy {}
+pub trait Scalar: DualNum<Primitive = f64> + Copy {
+    /// The time rate carried (0 for `f64`).
+    fn rate(self) -> f64;
+    /// The number with `extra` added to its rate (for `f64`: itself). For a dependence that a
+    /// law applies outside the generic formula, by its own chain rule.
+    fn plus_rate(self, extra: f64) -> Self;
+}
 
-impl<T: DualNum<Primitive = f64> + Copy> Scalar for T {}
+impl Scalar for f64 {
+    #[inline(always)]
+    fn rate(self) -> f64 {
+        0.0
+    }
+    #[inline(always)]
+    fn plus_rate(self, _extra: f64) -> Self {
+        self
+    }
+}
+
+impl Scalar for Dual64 {
+    #[inline]
+    fn rate(self) -> f64 {
+        self.eps
+    }
+    #[inline]
+    fn plus_rate(self, extra: f64) -> Self {
+        Dual64::new(self.re, self.eps + extra)
+    }
+}
 
 /// A value and its time rate.
 #[inline]

@@ -4,8 +4,9 @@
 use super::gen::{boolean, real};
 use super::{Evaluation, Vehicle, THETA_WARN};
 use crate::model::{Causality, Log, Values, VarInfo, VarType};
+use crate::physics::scalar::{jet, Dual64};
 use crate::physics::strut::DesignFlags;
-use crate::physics::vehicle::dynamics::{StationModel, N_MECH};
+use crate::physics::vehicle::dynamics::{StationModel, StationState, N_MECH};
 use crate::physics::vehicle::geometry::{yw, N_DOF, N_STATIONS, PHI, YH};
 use crate::physics::vehicle::ode::N_MAX;
 use crate::physics::vehicle::StationDomainError;
@@ -162,16 +163,18 @@ impl Vehicle {
         })
     }
 
-    /// The outputs that are not functions of the state alone but of its evaluation (the
-    /// accelerations, station forces, pressures and orifice flows), from evaluation `e`.
-    fn evaluated_output(&self, slot: usize, e: &Evaluation) -> Option<f64> {
+    /// The rate of an output that is not a function of the state alone but of its evaluation
+    /// (the accelerations, station forces, pressures and orifice flows), read from the rates
+    /// `e` of the evaluation ([`Self::evaluation_rates`]; each output is linear in them).
+    fn evaluated_rate(&self, slot: usize, e: &Evaluation) -> Option<f64> {
         let station = |arr: &[usize; N_STATIONS]| arr.iter().position(|&w| w == slot);
         let strut = |i: usize| e.stations[i].strut.unwrap_or_default();
         Some(match slot {
             s if s == real::A_H => e.acc[YH],
             s if s == real::ALPHA_H => e.acc[PHI],
             s if s == real::DRIVER_A_Z => self.driver.vertical_acceleration(e.acc[YH], e.acc[PHI]),
-            s if s == real::DRIVER_A_X => self.driver.longitudinal_acceleration(self.a_x, e.acc[PHI]),
+            // The forward acceleration is held over a step: its rate is 0.
+            s if s == real::DRIVER_A_X => self.driver.longitudinal_acceleration(0.0, e.acc[PHI]),
             _ => {
                 if let Some(i) = station(&real::STATION_F) {
                     e.stations[i].force
@@ -190,10 +193,29 @@ impl Vehicle {
         })
     }
 
-    /// [`crate::model::Model::output_derivative`]: exact for the state outputs
-    /// ([`Self::state_output_derivative`]). The evaluated outputs ([`Self::evaluated_output`])
-    /// would need the derivatives of every force law; they are differenced along the
-    /// trajectory, the state moved to y ± ε f(y) (ε = 0.1 µs) and evaluated in place.
+    /// The time rates of the evaluated outputs now: the state as dual numbers carrying its own
+    /// rates ẏ = f(y), the terrain under each wheel and the orifice factors carrying theirs,
+    /// through [`crate::physics::vehicle::dynamics::Vehicle::evaluate_into`]: exact, no
+    /// differences.
+    fn evaluation_rates(&self) -> Option<Evaluation> {
+        let (y, t, n) = (self.state(), self.time(), self.phys.n_states());
+        let y_r = self.elevations(t);
+        let dy_r = self.terrain.elevation_rates(t, self.x, self.v_x, &self.road);
+        let u = self.orifice.at(t);
+        let mut dy = [0.0; N_MAX];
+        self.phys.rhs(y, &y_r, &u, &mut dy[..n]).ok()?;
+        let yj: [Dual64; N_MAX] = std::array::from_fn(|k| if k < n { jet(y[k], dy[k]) } else { jet(0.0, 0.0) });
+        let y_rj = std::array::from_fn(|i| jet(y_r[i], dy_r[i]));
+        let uj = std::array::from_fn(|i| jet(u[i], self.orifice.du[i]));
+        let mut acc = [jet(0.0, 0.0); N_DOF];
+        let mut st = [StationState::zero(); N_STATIONS];
+        self.phys.evaluate_into(&yj[..n], &y_rj, &uj, &mut acc, &mut st).ok()?;
+        Some(Evaluation { acc: acc.map(|a| a.eps), stations: st.map(|s| s.rates()), y_r: dy_r })
+    }
+
+    /// [`crate::model::Model::output_derivative`]: exact for every real output, the state
+    /// outputs from the state's rates ([`Self::state_output_derivative`]), the evaluated ones
+    /// from [`Self::evaluation_rates`].
     pub(super) fn output_derivative_of(&self, var: &VarInfo) -> Option<f64> {
         if let Some(d) = self.state_output_derivative(var.slot) {
             return Some(d);
@@ -201,26 +223,6 @@ impl Vehicle {
         if var.causality != Causality::Output || var.ty != VarType::Real {
             return None;
         }
-        let y = self.state();
-        let t = self.time();
-        let eps = 1e-7;
-        let n = self.phys.n_states();
-        let mut dy = [0.0; N_MAX];
-        let y_r = self.terrain.elevations(t, self.x, &self.road);
-        self.phys.rhs(y, &y_r, &self.orifice.at(t), &mut dy[..n]).ok()?;
-        let shifted = |sign: f64| -> Option<f64> {
-            let mut ys = [0.0; N_MAX];
-            for k in 0..n {
-                ys[k] = y[k] + sign * eps * dy[k];
-            }
-            let ts = t + sign * eps;
-            let mut e = Evaluation {
-                y_r: self.terrain.elevations(ts, self.x + sign * eps * self.v_x, &self.road),
-                ..Default::default()
-            };
-            self.phys.evaluate_into(&ys[..n], &e.y_r, &self.orifice.at(ts), &mut e.acc, &mut e.stations).ok()?;
-            self.evaluated_output(var.slot, &e)
-        };
-        Some((shifted(1.0)? - shifted(-1.0)?) / (2.0 * eps))
+        self.evaluated_rate(var.slot, &self.evaluation_rates()?)
     }
 }

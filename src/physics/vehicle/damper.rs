@@ -6,6 +6,7 @@
 //! opposes compression (δ̇ > 0) and extension (δ̇ < 0) alike.
 
 use super::{kink_ahead, ParamError};
+use crate::physics::scalar::Scalar;
 
 /// Table 4.2 damper data.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,17 +71,17 @@ impl Damper {
 
     /// Damper force (N) at compression rate `v` = δ̇ (m/s) (N15).
     #[inline]
-    pub fn force(&self, v: f64) -> f64 {
+    pub fn force<S: Scalar>(&self, v: S) -> S {
         if v >= 0.0 {
             if v <= self.v_break {
-                self.c_bleed_compression * v
+                v * self.c_bleed_compression
             } else {
-                self.c_bleed_compression * self.v_break + self.c_blowoff_compression * (v - self.v_break)
+                S::from(self.c_bleed_compression * self.v_break) + (v - self.v_break) * self.c_blowoff_compression
             }
         } else if v >= -self.v_break {
-            self.c_bleed_extension * v
+            v * self.c_bleed_extension
         } else {
-            -self.c_bleed_extension * self.v_break + self.c_blowoff_extension * (v + self.v_break)
+            S::from(-self.c_bleed_extension * self.v_break) + (v + self.v_break) * self.c_blowoff_extension
         }
     }
 }

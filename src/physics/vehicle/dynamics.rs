@@ -10,6 +10,7 @@
 //!
 //! State vector y = (q, q̇, internal states of the compressible struts, 4 per strut).
 
+use crate::physics::scalar::{Dual64, Scalar};
 use crate::physics::strut::{DomainError, StrutOutputs, StrutParams};
 
 use super::damper::Damper;
@@ -111,23 +112,47 @@ pub enum StationModel {
     Hydropneumatic(HpStation, usize),
 }
 
-/// Kinematic and force state of one station at one instant (outputs, diagnostics).
+/// Kinematic and force state of one station at one instant (outputs, diagnostics); over
+/// [`Dual64`] each with its time rate.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct StationState {
+pub struct StationState<S = f64> {
     /// Arm rotation θ_i from static (A.14), rad.
-    pub theta: f64,
+    pub theta: S,
     /// Torsion-bar twist ρ_i = θ_i − φ_h, rad.
-    pub rho: f64,
+    pub rho: S,
     /// Shock-axis compression δ_i from static (m) and its rate (m/s).
-    pub s: f64,
-    pub v: f64,
+    pub s: S,
+    pub v: S,
     /// Axial force of the damper or strut (N, positive pushing the mounts apart): the damper
     /// force, or the strut's total force (static + dynamic); 0 for a bare torsion bar.
-    pub force: f64,
+    pub force: S,
     /// Torsion-bar torque (N m).
-    pub torque: f64,
+    pub torque: S,
     /// Strut outputs at a hydropneumatic station.
-    pub strut: Option<StrutOutputs>,
+    pub strut: Option<StrutOutputs<S>>,
+}
+
+impl<S: Scalar> StationState<S> {
+    /// All zero, without strut outputs (to be filled by [`Vehicle::evaluate_into`]).
+    pub fn zero() -> Self {
+        let z = S::from(0.0);
+        StationState { theta: z, rho: z, s: z, v: z, force: z, torque: z, strut: None }
+    }
+}
+
+impl StationState<Dual64> {
+    /// The time rates.
+    pub fn rates(&self) -> StationState {
+        StationState {
+            theta: self.theta.eps,
+            rho: self.rho.eps,
+            s: self.s.eps,
+            v: self.v.eps,
+            force: self.force.eps,
+            torque: self.torque.eps,
+            strut: self.strut.map(|o| o.rates()),
+        }
+    }
 }
 
 /// The vehicle: kinematics, factored mass matrix, track, stations.
@@ -239,20 +264,23 @@ impl Vehicle {
     /// with `states`, also the stations' kinematic and force states, and the strut outputs
     /// where they do not depend on the accelerations (an incompressible strut without
     /// floating-piston inertia); the others are left `None` for [`Vehicle::evaluate_into`].
+    /// Over dual numbers (state, terrain and orifice factors with their rates) the forces
+    /// carry their rates, and `dy` is not written (pass `None`).
     #[inline(always)]
-    fn forces(
+    fn forces<S: Scalar>(
         &self,
-        y: &[f64],
-        y_r: &[f64; N_STATIONS],
-        u: &[f64; N_STATIONS],
-        dy: &mut [f64],
-        mut states: Option<&mut [StationState; N_STATIONS]>,
-    ) -> Result<[f64; N_DOF], StationDomainError> {
-        let mut q = [0.0; N_DOF];
-        let mut qd = [0.0; N_DOF];
+        y: &[S],
+        y_r: &[S; N_STATIONS],
+        u: &[S; N_STATIONS],
+        mut dy: Option<&mut [f64]>,
+        mut states: Option<&mut [StationState<S>; N_STATIONS]>,
+    ) -> Result<[S; N_DOF], StationDomainError> {
+        let zero = S::from(0.0);
+        let mut q = [zero; N_DOF];
+        let mut qd = [zero; N_DOF];
         q.copy_from_slice(&y[..N_DOF]);
         qd.copy_from_slice(&y[N_DOF..N_MECH]);
-        let mut f = [0.0; N_DOF];
+        let mut f = [zero; N_DOF];
         self.track.add_forces(&q, y_r, &mut f);
         for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
             let (yh, ph, ywi) = (q[YH], q[PHI], q[yw(i)]);
@@ -262,7 +290,7 @@ impl Vehicle {
                     let torque = c.bar.torque(rho);
                     let fa = match &c.damper {
                         Some(d) => d.force(k.delta.eval(qd[YH], qd[PHI], qd[yw(i)])),
-                        None => 0.0,
+                        None => zero,
                     };
                     if let Some(st) = states.as_deref_mut() {
                         let out = &mut st[i];
@@ -281,27 +309,28 @@ impl Vehicle {
                     let v = k.delta.eval(qd[YH], qd[PHI], qd[yw(i)]);
                     let n = hp.n_states();
                     let domain = |error| StationDomainError { station: i, error };
-                    let (x, dx) = (&y[*off..*off + n], &mut dy[*off..*off + n]);
+                    let x = &y[*off..*off + n];
+                    let dx = dy.as_deref_mut().map(|dy| &mut dy[*off..*off + n]);
                     match states.as_deref_mut() {
-                        None => (0.0, hp.force_dyn(s, v, u[i], x, dx).map_err(domain)?),
+                        None => (zero, hp.force_dyn(s, v, u[i], x, dx).map_err(domain)?),
                         Some(st) => {
                             let out = &mut st[i];
                             out.theta = k.theta.eval(yh, ph, ywi);
                             out.rho = k.rho.eval(yh, ph, ywi);
                             out.s = s;
                             out.v = v;
-                            out.torque = 0.0;
+                            out.torque = zero;
                             out.strut = None;
                             if n == 0 && hp.axial_inertia() == 0.0 {
                                 // Incompressible without floating-piston inertia: the outputs do
                                 // not depend on the acceleration, so they give the force too
                                 // (one gas-law evaluation per station instead of two).
-                                let o = hp.outputs(s, v, 0.0, u[i], x).map_err(domain)?;
+                                let o = hp.outputs(s, v, zero, u[i], x).map_err(domain)?;
                                 out.force = o.f;
                                 out.strut = Some(o);
-                                (0.0, o.f_dyn)
+                                (zero, o.f_dyn)
                             } else {
-                                (0.0, hp.force_dyn(s, v, u[i], x, dx).map_err(domain)?)
+                                (zero, hp.force_dyn(s, v, u[i], x, dx).map_err(domain)?)
                             }
                         }
                     }
@@ -316,9 +345,9 @@ impl Vehicle {
     }
 
     #[inline(always)]
-    fn solve(&self, f: &[f64; N_DOF], acc: &mut [f64]) {
+    fn solve<S: Scalar>(&self, f: &[S; N_DOF], acc: &mut [S]) {
         for (a, row) in acc.iter_mut().zip(&self.mass.inv_rows) {
-            *a = row.iter().zip(f).map(|(m, f)| m * f).sum();
+            *a = row.iter().zip(f).map(|(&m, &f)| f * m).sum();
         }
     }
 
@@ -331,7 +360,7 @@ impl Vehicle {
         u: &[f64; N_STATIONS],
         dy: &mut [f64],
     ) -> Result<(), StationDomainError> {
-        let f = self.forces(y, y_r, u, dy, None)?;
+        let f = self.forces(y, y_r, u, Some(&mut *dy), None)?;
         dy[..N_DOF].copy_from_slice(&y[N_DOF..N_MECH]);
         self.solve(&f, &mut dy[N_DOF..N_MECH]);
         Ok(())
@@ -384,16 +413,20 @@ impl Vehicle {
 
     /// [`Vehicle::evaluate`] into the caller's arrays (no copies of the station states); on
     /// error their content is unspecified.
-    pub fn evaluate_into(
+    ///
+    /// Over dual numbers — `y` with its rates ẏ = f(y) from [`Vehicle::rhs`], the terrain and
+    /// orifice factors with theirs — the accelerations come with their rates, the jerks
+    /// M⁻¹ dQ/dt (M is constant, A.10), and every station state with its rate: the exact time
+    /// derivatives of the outputs along the trajectory.
+    pub fn evaluate_into<S: Scalar>(
         &self,
-        y: &[f64],
-        y_r: &[f64; N_STATIONS],
-        u: &[f64; N_STATIONS],
-        acc: &mut [f64; N_DOF],
-        st: &mut [StationState; N_STATIONS],
+        y: &[S],
+        y_r: &[S; N_STATIONS],
+        u: &[S; N_STATIONS],
+        acc: &mut [S; N_DOF],
+        st: &mut [StationState<S>; N_STATIONS],
     ) -> Result<(), StationDomainError> {
-        let mut dy = [0.0; super::ode::N_MAX];
-        let f = self.forces(y, y_r, u, &mut dy[..self.n_states], Some(st))?;
+        let f = self.forces(y, y_r, u, None, Some(st))?;
         self.solve(&f, acc);
         for (i, (k, model)) in self.kin.stations.iter().zip(&self.stations).enumerate() {
             if let StationModel::Hydropneumatic(hp, off) = model {

@@ -9,6 +9,7 @@
 //! pitch raises the front (A.18).
 
 use super::ParamError;
+use crate::physics::scalar::Scalar;
 
 /// Number of road-wheel stations per side.
 pub const N_STATIONS: usize = 5;
@@ -178,8 +179,8 @@ pub struct StationForm {
 impl StationForm {
     /// Value of the form at (y_h, φ_h, y_wi).
     #[inline]
-    pub fn eval(&self, y_h: f64, phi: f64, y_w: f64) -> f64 {
-        self.c_yh * y_h + self.c_phi * phi + self.c_yw * y_w
+    pub fn eval<S: Scalar>(&self, y_h: S, phi: S, y_w: S) -> S {
+        y_h * self.c_yh + phi * self.c_phi + y_w * self.c_yw
     }
     /// The form as a dense row over q for station `i`.
     pub fn dense(&self, i: usize) -> [f64; N_DOF] {

@@ -5,6 +5,7 @@
 //! static twist, ρ = θ_i − φ_h measured from static equilibrium.
 
 use super::{kink_ahead, ParamError};
+use crate::physics::scalar::Scalar;
 
 /// Table 4.2 torsion-bar data.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,12 +39,13 @@ impl TorsionBar {
 
     /// Restoring torque T(ρ) (N m), positive for positive twist (N14).
     #[inline]
-    pub fn torque(&self, rho: f64) -> f64 {
+    pub fn torque<S: Scalar>(&self, rho: S) -> S {
         let a = rho.abs();
         if a <= self.theta_b {
-            self.k_t * rho
+            rho * self.k_t
         } else {
-            (self.k_t * self.theta_b + self.k_t_stop * (a - self.theta_b)).copysign(rho)
+            // Beyond θ_b, ρ ≠ 0: the sign of ρ times the magnitude (exact as copysign).
+            (S::from(self.k_t * self.theta_b) + (a - self.theta_b) * self.k_t_stop) * rho.signum()
         }
     }
 

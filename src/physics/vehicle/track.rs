@@ -9,6 +9,7 @@
 use super::geometry::{yw, Kinematics, N_DOF, N_STATIONS, PHI, YH};
 use super::mass_matrix::{add_rank1, Mat7};
 use super::ParamError;
+use crate::physics::scalar::Scalar;
 
 /// Table 4.3.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,25 +69,25 @@ impl Track {
 
     /// Add the generalized forces −∂U_track/∂q (A.17) for terrain elevations `y_r` (m).
     #[inline]
-    pub fn add_forces(&self, q: &[f64; N_DOF], y_r: &[f64; N_STATIONS], f: &mut [f64; N_DOF]) {
+    pub fn add_forces<S: Scalar>(&self, q: &[S; N_DOF], y_r: &[S; N_STATIONS], f: &mut [S; N_DOF]) {
         for i in 0..N_STATIONS {
-            f[yw(i)] -= self.k_peff * (q[yw(i)] - y_r[i]);
+            f[yw(i)] -= (q[yw(i)] - y_r[i]) * self.k_peff;
         }
         // Sprocket → wheel 1: stretch e_s = y_w1 − y_s, y_s = y_h + L_sp φ (A.18).
-        let e_s = q[yw(0)] - q[YH] - self.l_sp * q[PHI];
-        f[yw(0)] -= self.mu_s * e_s;
-        f[YH] += self.mu_s * e_s;
-        f[PHI] += self.mu_s * self.l_sp * e_s;
+        let e_s = q[yw(0)] - q[YH] - q[PHI] * self.l_sp;
+        f[yw(0)] -= e_s * self.mu_s;
+        f[YH] += e_s * self.mu_s;
+        f[PHI] += e_s * (self.mu_s * self.l_sp);
         for i in 0..N_STATIONS - 1 {
             let e = q[yw(i + 1)] - q[yw(i)];
-            f[yw(i + 1)] -= self.mu_w * e;
-            f[yw(i)] += self.mu_w * e;
+            f[yw(i + 1)] -= e * self.mu_w;
+            f[yw(i)] += e * self.mu_w;
         }
         // Wheel 5 → idler: e_id = y_ID − y_w5, y_ID = y_h − L_ID φ (A.18).
-        let e_id = q[YH] - self.l_id * q[PHI] - q[yw(N_STATIONS - 1)];
-        f[YH] -= self.mu_id * e_id;
-        f[PHI] += self.mu_id * self.l_id * e_id;
-        f[yw(N_STATIONS - 1)] += self.mu_id * e_id;
+        let e_id = q[YH] - q[PHI] * self.l_id - q[yw(N_STATIONS - 1)];
+        f[YH] -= e_id * self.mu_id;
+        f[PHI] += e_id * (self.mu_id * self.l_id);
+        f[yw(N_STATIONS - 1)] += e_id * self.mu_id;
     }
 
     /// Potential energy of the tires/pads and the track springs (A.17), J.
