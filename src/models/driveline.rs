@@ -1,13 +1,20 @@
 //! Driveline FMU: the longitudinal dynamics of `crate::physics::driveline` (distance, speed and
 //! the speed controller's integrator), integrated over each communication step by the crate's
 //! solvers. Its output `v_x` drives the TrackedVehicle FMU's `v_x` input.
+//!
+//! Output derivatives (`fmi2GetRealOutputDerivatives`) are exact: the outputs evaluated on dual
+//! numbers ([`crate::physics::scalar`]) with the state's rates from the ODE's right-hand side,
+//! the time's rate 1 and the throttle input's rate its derivative over the step. At a kink of
+//! the laws (the throttle's saturation, the traction law's corner and floor, the rolling band's
+//! edges, the ramp's start and end) a derivative is the one-sided rate of the active branch.
 
 use crate::model::{state_bytes, Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo};
-use crate::models::groups::{self, invalid, invalid_item};
+use crate::models::groups::{self, invalid};
 use crate::models::strut::{get_solver, put_solver, HeldInputs};
 use crate::physics::driveline::{
     DrivelineOutputs, DrivelineParams, Longitudinal, SpeedController, SpeedSchedule, ThrottleSource,
 };
+use crate::physics::scalar::{jet, Scalar};
 use crate::solver::{OdeSystem, Settings, SolveError, SolverState};
 
 #[allow(clippy::all)]
@@ -16,9 +23,6 @@ pub mod gen {
 }
 
 use gen::real;
-
-/// Time step of the central differences of `output_derivative`, s.
-const DT_DER: f64 = 1e-7;
 
 /// The Driveline model.
 #[derive(Debug, Clone)]
@@ -52,20 +56,17 @@ impl Driveline {
         Longitudinal { params: self.params, source }
     }
 
-    /// Outputs at the current state shifted by `dt` along its derivative, the throttle input
-    /// being the store's.
-    fn eval(&self, values: &Values, dt: f64) -> DrivelineOutputs {
+    /// The ODE at the current point, the throttle input being the store's (with the derivative
+    /// the host set for the last step).
+    fn current_system(&self, values: &Values) -> Longitudinal {
         let tau = self.held.current([values.reals[real::THROTTLE_COMMAND]])[0];
-        let sys = self.system(self.state.t, tau, self.held.der[0]);
-        let mut y = self.state.y;
-        if dt != 0.0 {
-            let mut dy = [0.0; 3];
-            let Ok(()) = sys.rhs(self.state.t, &y, &mut dy);
-            for i in 0..3 {
-                y[i] += dy[i] * dt;
-            }
-        }
-        let mut o = sys.outputs(self.state.t + dt, &y);
+        self.system(self.state.t, tau, self.held.der[0])
+    }
+
+    /// The outputs of `sys` at time `t` and state `y` (values, or values and rates); without a
+    /// schedule v_ref reports the speed.
+    fn outputs_of<S: Scalar>(&self, sys: &Longitudinal, t: S, y: &[S; 3]) -> DrivelineOutputs<S> {
+        let mut o = sys.outputs(t, y);
         if self.speed.is_none() {
             o.v_ref = o.v;
         }
@@ -94,41 +95,37 @@ impl Model for Driveline {
         };
         params.validate().map_err(|e| invalid(e.name, e.value, e.range))?;
         let v_0 = finite(info, real::V_0, values)?;
-        let code = values.integers[gen::integer::MODE];
-        let speed = match code {
-            driveline_mode::THROTTLE_INPUT => None,
-            driveline_mode::SPEED_CONTROL => {
-                let a_ref = r[real::SCHEDULE_A_REF];
-                if !(a_ref > 0.0 && a_ref.is_finite()) {
-                    return Err(invalid("schedule.a_ref", a_ref, "> 0 m/s2 (finite)"));
-                }
-                let schedule = SpeedSchedule {
-                    v_0,
-                    v_target: finite(info, real::SCHEDULE_V_TARGET, values)?,
-                    a_ref,
-                    t_start: finite(info, real::SCHEDULE_T_START, values)?,
-                };
-                let controller = SpeedController { k_p: r[real::CONTROLLER_K_P], k_i: r[real::CONTROLLER_K_I] };
-                for (name, k) in [("controller.k_p", controller.k_p), ("controller.k_i", controller.k_i)] {
-                    if !(k >= 0.0 && k.is_finite()) {
-                        return Err(invalid(name, k, ">= 0 (finite)"));
-                    }
-                }
-                if controller.k_p == 0.0 && controller.k_i == 0.0 {
-                    return Err(invalid("controller.k_p", 0.0, "> 0 when controller.k_i = 0 (no control at all)"));
-                }
-                Some((schedule, controller))
+        let speed_control = groups::choose(
+            groups::integer_name(info, gen::integer::MODE),
+            values.integers[gen::integer::MODE],
+            &[
+                (driveline_mode::THROTTLE_INPUT, "throttle_input", false),
+                (driveline_mode::SPEED_CONTROL, "speed_control", true),
+            ],
+        )?;
+        let speed = if speed_control {
+            let a_ref = r[real::SCHEDULE_A_REF];
+            if !(a_ref > 0.0 && a_ref.is_finite()) {
+                return Err(invalid("schedule.a_ref", a_ref, "> 0 m/s2 (finite)"));
             }
-            _ => {
-                return Err(invalid_item(
-                    "mode",
-                    code,
-                    &[
-                        (driveline_mode::THROTTLE_INPUT, "throttle_input"),
-                        (driveline_mode::SPEED_CONTROL, "speed_control"),
-                    ],
-                ))
+            let schedule = SpeedSchedule {
+                v_0,
+                v_target: finite(info, real::SCHEDULE_V_TARGET, values)?,
+                a_ref,
+                t_start: finite(info, real::SCHEDULE_T_START, values)?,
+            };
+            let controller = SpeedController { k_p: r[real::CONTROLLER_K_P], k_i: r[real::CONTROLLER_K_I] };
+            for (name, k) in [("controller.k_p", controller.k_p), ("controller.k_i", controller.k_i)] {
+                if !(k >= 0.0 && k.is_finite()) {
+                    return Err(invalid(name, k, ">= 0 (finite)"));
+                }
             }
+            if controller.k_p == 0.0 && controller.k_i == 0.0 {
+                return Err(invalid("controller.k_p", 0.0, "> 0 when controller.k_i = 0 (no control at all)"));
+            }
+            Some((schedule, controller))
+        } else {
+            None
         };
         let settings = groups::solver::settings(info, &gen::groups::SOLVER, values, experiment, false)?;
         let tau = finite(info, real::THROTTLE_COMMAND, values)?;
@@ -178,7 +175,7 @@ impl Model for Driveline {
     }
 
     fn outputs(&self, values: &mut Values) {
-        let o = self.eval(values, 0.0);
+        let o = self.outputs_of(&self.current_system(values), self.state.t, &self.state.y);
         let v = &mut values.reals;
         v[real::V_X] = o.v;
         v[real::X] = o.x;
@@ -190,8 +187,13 @@ impl Model for Driveline {
     }
 
     fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
-        let pick = |o: &DrivelineOutputs| -> Option<f64> {
-            Some(match var.slot {
+        let sys = self.current_system(values);
+        let (t, y) = (self.state.t, self.state.y);
+        let mut dy = [0.0; 3];
+        let Ok(()) = sys.rhs(t, &y, &mut dy);
+        let o = self.outputs_of(&sys, jet(t, 1.0), &std::array::from_fn(|k| jet(y[k], dy[k])));
+        Some(
+            match var.slot {
                 real::V_X => o.v,
                 real::X => o.x,
                 real::A_X => o.a,
@@ -200,15 +202,9 @@ impl Model for Driveline {
                 real::THROTTLE => o.throttle,
                 real::V_REF => o.v_ref,
                 _ => return None,
-            })
-        };
-        let now = self.eval(values, 0.0);
-        match var.slot {
-            // Exact: the state's own derivatives.
-            real::X => Some(now.v),
-            real::V_X => Some(now.a),
-            _ => Some((pick(&self.eval(values, DT_DER))? - pick(&self.eval(values, -DT_DER))?) / (2.0 * DT_DER)),
-        }
+            }
+            .eps,
+        )
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

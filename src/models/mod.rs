@@ -5,6 +5,8 @@
 pub mod driveline;
 pub mod groups;
 pub mod isolator;
+#[cfg(test)]
+pub(crate) mod rate_check;
 pub mod road_profile;
 pub mod skyhook;
 pub mod sprung_mass;

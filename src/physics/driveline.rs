@@ -28,6 +28,16 @@
 //! e = v_ref − v,  τ_u = k_p e + I,  τ = clamp(τ_u, −1, 1),  dI/dt = k_i e + (τ − τ_u)/T_i
 //! ```
 //! with T_i = k_p/k_i the integral time (the tracking time T_t = T_i).
+//!
+//! The force laws, the schedule, the controller's throttle and [`Longitudinal::outputs`] are
+//! generic over the [`Scalar`] (`physics::scalar`): fed with the time and the state as dual
+//! numbers carrying their rates (1 and the right-hand side), every output carries its exact time
+//! derivative. At a kink (the power law's corner and floor, the rolling band's edges, the
+//! throttle's saturation, the ramp's start and end) the rate is the one-sided rate of the active
+//! branch, the one whose condition includes the kink (see [`scalar::clamp`], [`scalar::max`],
+//! [`scalar::min`]).
+
+use super::scalar::{self, Scalar};
 
 /// Standard gravity, m/s².
 pub const G_ACC: f64 = 9.80665;
@@ -84,20 +94,22 @@ impl DrivelineParams {
 
     /// Largest tractive force at speed `v`: min(F_max, P_max / max(|v|, v_ε)), N.
     #[inline]
-    pub fn traction_limit(&self, v: f64) -> f64 {
-        self.f_max.min(self.p_max / v.abs().max(self.v_eps))
+    pub fn traction_limit<S: Scalar>(&self, v: S) -> S {
+        let speed = scalar::max(v.abs(), self.v_eps);
+        // min(F_max, q) = min(q, F_max) (the same bits, NaN q giving F_max either way).
+        scalar::min(S::from(self.p_max) / speed, self.f_max)
     }
 
     /// Tractive force at throttle `tau` (clamped to [−1, 1]) and speed `v`, N.
     #[inline]
-    pub fn tractive_force(&self, tau: f64, v: f64) -> f64 {
-        tau.clamp(-1.0, 1.0) * self.traction_limit(v)
+    pub fn tractive_force<S: Scalar>(&self, tau: S, v: S) -> S {
+        scalar::clamp(tau, -1.0, 1.0) * self.traction_limit(v)
     }
 
     /// Rolling resistance f_r m g cos θ · sat(v/v_ε), N (positive opposing forward motion).
     #[inline]
-    pub fn rolling_resistance(&self, v: f64) -> f64 {
-        self.f_r * self.m * G_ACC * self.grade.cos() * (v / self.v_eps).clamp(-1.0, 1.0)
+    pub fn rolling_resistance<S: Scalar>(&self, v: S) -> S {
+        scalar::clamp(v / self.v_eps, -1.0, 1.0) * (self.f_r * self.m * G_ACC * self.grade.cos())
     }
 
     /// Grade resistance m g sin θ, N.
@@ -108,19 +120,19 @@ impl DrivelineParams {
 
     /// Aerodynamic drag ½ ρ_air C_d A v|v|, N.
     #[inline]
-    pub fn aero_drag(&self, v: f64) -> f64 {
-        0.5 * self.rho_air * self.c_d_a * v * v.abs()
+    pub fn aero_drag<S: Scalar>(&self, v: S) -> S {
+        v * (0.5 * self.rho_air * self.c_d_a) * v.abs()
     }
 
     /// Sum of the resistances at speed `v`, N.
     #[inline]
-    pub fn resistance(&self, v: f64) -> f64 {
+    pub fn resistance<S: Scalar>(&self, v: S) -> S {
         self.rolling_resistance(v) + self.grade_resistance() + self.aero_drag(v)
     }
 
     /// Acceleration dv/dt at throttle `tau`, speed `v`, m/s².
     #[inline]
-    pub fn acceleration(&self, tau: f64, v: f64) -> f64 {
+    pub fn acceleration<S: Scalar>(&self, tau: S, v: S) -> S {
         (self.tractive_force(tau, v) - self.resistance(v)) / self.m
     }
 }
@@ -141,11 +153,14 @@ impl SpeedSchedule {
         self.t_start + (self.v_target - self.v_0).abs() / self.a_ref
     }
 
-    /// Reference speed v_ref(t), m/s.
-    pub fn v_ref(&self, t: f64) -> f64 {
+    /// Reference speed v_ref(t), m/s (rate ±a_ref on the ramp, its start and end included; 0
+    /// before and after).
+    pub fn v_ref<S: Scalar>(&self, t: S) -> S {
         let dv = self.v_target - self.v_0;
-        let ramp = (self.a_ref * (t - self.t_start)).clamp(0.0, dv.abs());
-        self.v_0 + ramp.copysign(dv)
+        let ramp = scalar::clamp((t - self.t_start) * self.a_ref, 0.0, dv.abs());
+        // ramp.copysign(dv): |ramp| with the sign of dv.
+        let ramp = if dv.is_sign_negative() { -ramp.abs() } else { ramp.abs() };
+        ramp + self.v_0
     }
 
     /// Kinks of v_ref strictly after `t` (the ramp's start and end).
@@ -166,9 +181,9 @@ pub struct SpeedController {
 impl SpeedController {
     /// (applied throttle τ, unsaturated τ_u) at speed error `e` and integrator state `i`.
     #[inline]
-    pub fn throttle(&self, e: f64, i: f64) -> (f64, f64) {
-        let tau_u = self.k_p * e + i;
-        (tau_u.clamp(-1.0, 1.0), tau_u)
+    pub fn throttle<S: Scalar>(&self, e: S, i: S) -> (S, S) {
+        let tau_u = e * self.k_p + i;
+        (scalar::clamp(tau_u, -1.0, 1.0), tau_u)
     }
 
     /// dI/dt = k_i e + (τ − τ_u)/T_i with T_i = k_p/k_i (no integral action when k_i = 0).
@@ -201,24 +216,26 @@ pub struct Longitudinal {
     pub source: ThrottleSource,
 }
 
-/// Everything a model reports at one instant.
+/// Everything a model reports at one instant (values, or values and rates on dual numbers).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DrivelineOutputs {
-    pub x: f64,
-    pub v: f64,
-    pub a: f64,
-    pub throttle: f64,
-    pub f_tractive: f64,
-    pub f_resistance: f64,
-    pub v_ref: f64,
+pub struct DrivelineOutputs<S = f64> {
+    pub x: S,
+    pub v: S,
+    pub a: S,
+    pub throttle: S,
+    pub f_tractive: S,
+    pub f_resistance: S,
+    pub v_ref: S,
 }
 
 impl Longitudinal {
     /// (throttle, v_ref) at time `t` and state `y`; v_ref is NaN without a schedule.
     #[inline]
-    pub fn throttle(&self, t: f64, y: &[f64; 3]) -> (f64, f64) {
+    pub fn throttle<S: Scalar>(&self, t: S, y: &[S; 3]) -> (S, S) {
         match self.source {
-            ThrottleSource::Input { t_c, tau_c, dtau } => ((tau_c + dtau * (t - t_c)).clamp(-1.0, 1.0), f64::NAN),
+            ThrottleSource::Input { t_c, tau_c, dtau } => {
+                (scalar::clamp((t - t_c) * dtau + tau_c, -1.0, 1.0), S::from(f64::NAN))
+            }
             ThrottleSource::Speed { schedule, controller } => {
                 let v_ref = schedule.v_ref(t);
                 (controller.throttle(v_ref - y[1], y[2]).0, v_ref)
@@ -226,7 +243,10 @@ impl Longitudinal {
         }
     }
 
-    pub fn outputs(&self, t: f64, y: &[f64; 3]) -> DrivelineOutputs {
+    /// The outputs at time `t` and state `y`. On dual numbers (`t` with rate 1, `y` with the
+    /// right-hand side [`crate::solver::OdeSystem::rhs`] as rates) each output's rate is its
+    /// exact time derivative along the trajectory.
+    pub fn outputs<S: Scalar>(&self, t: S, y: &[S; 3]) -> DrivelineOutputs<S> {
         let (tau, v_ref) = self.throttle(t, y);
         let v = y[1];
         let f_t = self.params.tractive_force(tau, v);

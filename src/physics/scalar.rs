@@ -23,9 +23,66 @@ pub fn jet(value: f64, rate: f64) -> Dual64 {
     Dual64::new(value, rate)
 }
 
+/// `x.clamp(lo, hi)` of `f64` (the same bits on the `f64` path, NaN passing through): on a
+/// dual number the rate of the active branch, 0 where saturated. At an edge itself (x = lo or
+/// x = hi) x is inside, so its rate is kept (the one-sided rate from inside the band).
+#[inline]
+pub fn clamp<S: Scalar>(x: S, lo: f64, hi: f64) -> S {
+    if x < lo {
+        S::from(lo)
+    } else if x > hi {
+        S::from(hi)
+    } else {
+        x
+    }
+}
+
+/// `x.max(c)` of `f64` for a constant `c` (the same bits; NaN gives `c`): the rate of `x` where
+/// x ≥ c (at equality too), 0 below.
+#[inline]
+pub fn max<S: Scalar>(x: S, c: f64) -> S {
+    if x >= c {
+        x
+    } else {
+        S::from(c)
+    }
+}
+
+/// `x.min(c)` of `f64` for a constant `c` (the same bits; NaN gives `c`): the rate of `x` where
+/// x ≤ c (at equality too), 0 above.
+#[inline]
+pub fn min<S: Scalar>(x: S, c: f64) -> S {
+    if x <= c {
+        x
+    } else {
+        S::from(c)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The helpers against `f64`'s own clamp, max and min, bit for bit, and their rates.
+    #[test]
+    fn clamp_max_min_are_f64_s_and_carry_the_active_rate() {
+        let xs = [-2.0, -1.0, -0.5, -0.0, 0.0, 0.5, 1.0, 2.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        for x in xs {
+            assert_eq!(clamp(x, -1.0, 1.0).to_bits(), x.clamp(-1.0, 1.0).to_bits(), "clamp {x}");
+            for c in [-1.0, 0.5, 1.0] {
+                assert_eq!(max(x, c).to_bits(), x.max(c).to_bits(), "max {x} {c}");
+                assert_eq!(min(x, c).to_bits(), x.min(c).to_bits(), "min {x} {c}");
+            }
+        }
+        assert_eq!(clamp(jet(0.5, 3.0), -1.0, 1.0).eps, 3.0);
+        assert_eq!(clamp(jet(1.0, 3.0), -1.0, 1.0).eps, 3.0);
+        assert_eq!((clamp(jet(1.5, 3.0), -1.0, 1.0).re, clamp(jet(1.5, 3.0), -1.0, 1.0).eps), (1.0, 0.0));
+        assert_eq!(clamp(jet(-1.5, 3.0), -1.0, 1.0).eps, 0.0);
+        assert_eq!(max(jet(2.0, 3.0), 1.0).eps, 3.0);
+        assert_eq!((max(jet(0.0, 3.0), 1.0).re, max(jet(0.0, 3.0), 1.0).eps), (1.0, 0.0));
+        assert_eq!((min(jet(2.0, 3.0), 1.0).re, min(jet(2.0, 3.0), 1.0).eps), (1.0, 0.0));
+        assert_eq!(min(jet(0.0, 3.0), 1.0).eps, 3.0);
+    }
 
     fn law<S: Scalar>(x: S) -> S {
         (x.ln() * 1.4).exp() * 2.0 + S::from(3.0) / x

@@ -84,3 +84,52 @@ fn output_derivatives_are_the_state_derivatives() {
     let dv_ref = m.output_derivative(var(real::V_REF), &v).unwrap();
     assert!((dv_ref - 1.0).abs() < 1e-6, "{dv_ref}");
 }
+
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]), on each mode and each branch of the laws: the
+/// throttle input ramping inside [−1, 1] and saturated above it, at a speed above the traction
+/// law's corner (power-limited) with drag and grade; the speed controller during the ramp below
+/// the corner (force-limited) and above it, and settling after the ramp.
+#[test]
+fn output_derivatives_match_differences_along_the_trajectory() {
+    use crate::models::rate_check::{along_trajectory, assert_all, get};
+    use gen::enums::driveline_mode::{SPEED_CONTROL, THROTTLE_INPUT};
+    let design = |mode: i32| {
+        let mut v = values();
+        v.integers[gen::integer::MODE] = mode;
+        v.reals[real::C_D_A] = 3.0;
+        v.reals[real::GRADE] = 0.05;
+        // The second computation: RK4 at 10 µs, whose error (∝ h⁴) stays far below the
+        // differences' truncation error.
+        v.integers[gen::integer::SOLVER_METHOD] = gen::enums::solver_method::RK4;
+        v.reals[real::SOLVER_H_RK4] = 1e-5;
+        v
+    };
+    let delta = 1e-4;
+    let mut worst = 0.0f64;
+    for (tau_0, case) in [(0.3, "throttle input"), (1.1, "throttle input, saturated")] {
+        let mut v = design(THROTTLE_INPUT);
+        v.reals[real::V_0] = 5.0;
+        let input = move |t: f64, v: &mut Values, d: &mut [f64]| {
+            v.reals[real::THROTTLE_COMMAND] = tau_0 + 0.2 * t;
+            d[real::THROTTLE_COMMAND] = 0.2;
+        };
+        let s = along_trajectory::<Driveline>(&v, &input, 1.0, 0.01, delta);
+        worst = worst.max(assert_all(case, &s, delta, 1e-3));
+        // Closed forms: dτ/dt = 0.2 inside the band, 0 saturated; F_t = τ P_max / v above the
+        // corner, so dF_t/dt = P_max (τ' v − τ a) / v².
+        let (tau, vx, a) = (get(&s, "throttle").y[2], get(&s, "v_x").y[2], get(&s, "a_x").y[2]);
+        let dtau = get(&s, "throttle").exact;
+        assert_eq!(dtau, if tau_0 < 1.0 { 0.2 } else { 0.0 }, "{case}");
+        let want = 120_000.0 * (dtau * vx - tau * a) / (vx * vx);
+        assert!((get(&s, "F_tractive").exact - want).abs() < 1e-9 * want.abs(), "{case}: {want}");
+    }
+    for (t_m, case) in
+        [(2.0, "speed control, ramp, force-limited"), (5.0, "speed control, ramp"), (9.0, "speed control, settling")]
+    {
+        let s = along_trajectory::<Driveline>(&design(SPEED_CONTROL), &|_, _, _| {}, t_m, 0.01, delta);
+        worst = worst.max(assert_all(case, &s, delta, 1e-3));
+        assert_eq!(get(&s, "v_ref").exact, if t_m < 6.94 { 1.0 } else { 0.0 }, "{case}");
+    }
+    println!("worst relative error {worst:.2e}");
+}

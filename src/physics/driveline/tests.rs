@@ -32,7 +32,7 @@ fn traction_is_force_limited_below_the_corner_speed_and_power_limited_above() {
     let corner = p.p_max / p.f_max; // 2.4 m/s
     assert_eq!(p.traction_limit(0.0), p.f_max);
     assert_eq!(p.traction_limit(0.5 * corner), p.f_max);
-    for v in [3.0, 6.94, 20.0, -6.94] {
+    for v in [3.0f64, 6.94, 20.0, -6.94] {
         // Constant power: F v = P_max.
         assert!((p.traction_limit(v) * v.abs() - p.p_max).abs() < 1e-9 * p.p_max);
     }
@@ -48,10 +48,10 @@ fn resistances_follow_their_laws() {
     assert!((p.rolling_resistance(5.0) - 0.03 * w * 0.05f64.cos()).abs() < 1e-9);
     assert!((p.rolling_resistance(-5.0) + 0.03 * w * 0.05f64.cos()).abs() < 1e-9);
     // Linear inside the band: half of it at half the band speed.
-    assert!((p.rolling_resistance(0.005) - 0.5 * p.rolling_resistance(1.0)).abs() < 1e-9);
+    assert!((p.rolling_resistance(0.005f64) - 0.5 * p.rolling_resistance(1.0)).abs() < 1e-9);
     assert!((p.grade_resistance() - w * 0.05f64.sin()).abs() < 1e-9);
-    assert!((p.aero_drag(10.0) - 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
-    assert!((p.aero_drag(-10.0) + 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
+    assert!((p.aero_drag(10.0f64) - 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
+    assert!((p.aero_drag(-10.0f64) + 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
 }
 
 #[test]
@@ -99,7 +99,7 @@ fn schedule_ramps_to_the_target_and_holds_it() {
     let s = SpeedSchedule { v_0: 0.0, v_target: 6.94, a_ref: 2.0, t_start: 1.0 };
     assert_eq!(s.v_ref(0.0), 0.0);
     assert_eq!(s.v_ref(1.0), 0.0);
-    assert!((s.v_ref(2.0) - 2.0).abs() < 1e-15);
+    assert!((s.v_ref(2.0f64) - 2.0).abs() < 1e-15);
     assert_eq!(s.v_ref(10.0), 6.94);
     assert!((s.t_end() - 4.47).abs() < 1e-12);
     assert_eq!(s.next_breakpoint(0.0), Some(1.0));
@@ -107,7 +107,7 @@ fn schedule_ramps_to_the_target_and_holds_it() {
     assert_eq!(s.next_breakpoint(5.0), None);
     // Downward ramp.
     let d = SpeedSchedule { v_0: 10.0, v_target: 4.0, a_ref: 1.0, t_start: 0.0 };
-    assert!((d.v_ref(2.0) - 8.0).abs() < 1e-15);
+    assert!((d.v_ref(2.0f64) - 8.0).abs() < 1e-15);
     assert_eq!(d.v_ref(100.0), 4.0);
 }
 

@@ -1,0 +1,101 @@
+//! Test support: every real output's derivative (`Model::output_derivative`) against central
+//! differences of the output along a simulated trajectory, the second computation being the
+//! model's own stepping and outputs (no use of its derivative code).
+
+use crate::model::{Causality, Experiment, InputSignal, Model, NoLog, Values, VarType};
+
+/// One output: its exact derivative at t_m and its values at t_m + kδ, k = −2 … 2.
+#[derive(Debug, Clone, Copy)]
+pub struct Sampled {
+    pub name: &'static str,
+    pub exact: f64,
+    pub y: [f64; 5],
+}
+
+impl Sampled {
+    /// Central differences over ±δ and ±2δ.
+    pub fn differences(&self, delta: f64) -> (f64, f64) {
+        let y = &self.y;
+        ((y[3] - y[1]) / (2.0 * delta), (y[4] - y[0]) / (4.0 * delta))
+    }
+
+    /// |exact − D(δ)|, and the bound it must meet: the difference's truncation error is c δ²
+    /// (smooth output), so |D(δ) − y'| ≈ |D(2δ) − D(δ)| / 3 (Richardson); allowed 3 times that
+    /// plus the round-off of differencing the stored values (8 ε max|y| / δ) plus 10⁻¹⁰ |y'|.
+    pub fn error_and_bound(&self, delta: f64) -> (f64, f64) {
+        let (d1, d2) = self.differences(delta);
+        let big = self.y.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+        let bound = (d2 - d1).abs() + 8.0 * f64::EPSILON * big / delta + 1e-10 * self.exact.abs();
+        ((self.exact - d1).abs(), bound)
+    }
+}
+
+/// Runs `M` from `values` (start time 0) in steps of at most `h` to t_m − 2δ, then four steps of
+/// δ; `inputs(t, values, ders)` sets the inputs and their derivatives at each communication
+/// point t before its step. Returns every real output sampled at t_m + kδ with its derivative
+/// at t_m (queried after the step to t_m, before the next inputs are set).
+pub fn along_trajectory<M: Model>(
+    values: &Values,
+    inputs: &dyn Fn(f64, &mut Values, &mut [f64]),
+    t_m: f64,
+    h: f64,
+    delta: f64,
+) -> Vec<Sampled> {
+    let info = M::info();
+    let outputs: Vec<_> =
+        info.variables.iter().filter(|v| v.ty == VarType::Real && v.causality == Causality::Output).collect();
+    let experiment = Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: None, resource_dir: None };
+    let mut v = values.clone();
+    let mut ders = vec![0.0; v.reals.len()];
+    inputs(0.0, &mut v, &mut ders);
+    let mut m = M::initialize(&v, &experiment, &mut NoLog).expect("initialize");
+    let t0 = t_m - 2.0 * delta;
+    let n = ((t0 / h).ceil() as usize).max(1);
+    let mut points: Vec<f64> = (0..=n).map(|k| t0 * k as f64 / n as f64).collect();
+    points.extend((1..=4).map(|k| t0 + k as f64 * delta));
+    let mut samples: Vec<Sampled> =
+        outputs.iter().map(|var| Sampled { name: var.name, exact: f64::NAN, y: [f64::NAN; 5] }).collect();
+    for (i, w) in points.windows(2).enumerate() {
+        let (t, t_next) = (w[0], w[1]);
+        inputs(t, &mut v, &mut ders);
+        let signal = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
+        m.do_step(t, t_next - t, &v.clone(), &signal, &mut NoLog).expect("step");
+        m.outputs(&mut v);
+        // t_next = t_m + (2 − k) δ
+        let k = points.len() - 2 - i;
+        if k <= 4 {
+            for (s, var) in samples.iter_mut().zip(&outputs) {
+                s.y[4 - k] = v.reals[var.slot];
+                if k == 2 {
+                    s.exact = m.output_derivative(var, &v).expect("an output derivative");
+                }
+            }
+        }
+    }
+    samples
+}
+
+/// Asserts every sample within its bound; prints each (name, exact, error) and returns the
+/// largest error relative to max(|y'|, `floor`).
+pub fn assert_all(case: &str, samples: &[Sampled], delta: f64, floor: f64) -> f64 {
+    let mut worst = 0.0f64;
+    for s in samples {
+        let (err, bound) = s.error_and_bound(delta);
+        println!("{case}: {} rate {:.9e}, error {err:.2e} (bound {bound:.2e})", s.name, s.exact);
+        assert!(
+            s.exact.is_finite() && err <= bound,
+            "{case}: {} rate {} vs differences {:?}",
+            s.name,
+            s.exact,
+            s.differences(delta)
+        );
+        worst = worst.max(err / s.exact.abs().max(floor));
+    }
+    println!("{case}: worst relative error {worst:.2e}");
+    worst
+}
+
+/// The sample of the output `name`.
+pub fn get<'a>(samples: &'a [Sampled], name: &str) -> &'a Sampled {
+    samples.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no output {name}"))
+}
