@@ -2,10 +2,16 @@
 //! the vehicle's five stations. Static (algebraic): no state but the inputs of the last
 //! communication step, so that after a step the outputs are those of the inputs extrapolated to
 //! its end (`fmi2SetRealInputDerivatives`) until the host sets new ones.
+//!
+//! Output derivatives are exact: the laws evaluated on dual numbers
+//! ([`crate::physics::scalar`]) whose rates are the input derivatives the host set for the last
+//! step. Where a law switches, the derivative is the one-sided rate of the active branch (0 for
+//! the on-off command, see [`crate::physics::skyhook`]).
 
 use crate::model::{Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo};
 use crate::models::groups::{choose, invalid};
 use crate::models::strut::HeldInputs;
+use crate::physics::scalar::{jet, Scalar};
 use crate::physics::skyhook::{Law, SkyhookParams, Variant};
 
 #[allow(clippy::all)]
@@ -19,9 +25,6 @@ use gen::real;
 const N: usize = 5;
 /// Inputs: v (5), v_mount (5), wheel v (5).
 const K: usize = 3 * N;
-
-/// Time step of the central differences of `output_derivative`, s.
-const DT_DER: f64 = 1e-7;
 
 /// The SkyhookController model.
 #[derive(Debug, Clone)]
@@ -46,14 +49,8 @@ fn raw_inputs(values: &Values) -> [f64; K] {
 }
 
 impl Skyhook {
-    /// (u, F_request) of every station with inputs `u` moved `dt` along their derivatives.
-    fn eval(&self, values: &Values, dt: f64) -> [(f64, f64); N] {
-        let mut x = self.held.current(raw_inputs(values));
-        if dt != 0.0 {
-            for (x, d) in x.iter_mut().zip(&self.held.der) {
-                *x += d * dt;
-            }
-        }
+    /// (u, F_request) of every station at the inputs `x` (values, or values and rates).
+    fn eval<S: Scalar>(&self, x: &[S; K]) -> [(S, S); N] {
         std::array::from_fn(|i| {
             let (v, v_s, v_u) = (x[i], x[N + i], x[2 * N + i]);
             (self.params.command(v, v_s, v_u), self.params.requested_force(v, v_s, v_u))
@@ -121,7 +118,7 @@ impl Model for Skyhook {
     }
 
     fn outputs(&self, values: &mut Values) {
-        let o = self.eval(values, 0.0);
+        let o = self.eval(&self.held.current(raw_inputs(values)));
         for (i, (u, f)) in o.into_iter().enumerate() {
             values.reals[real::STATION_U_ORIFICE[i]] = u;
             values.reals[real::STATION_F_REQUEST[i]] = f;
@@ -129,14 +126,13 @@ impl Model for Skyhook {
     }
 
     fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
-        let pick = |o: &[(f64, f64); N]| -> Option<f64> {
-            if let Some(i) = real::STATION_U_ORIFICE.iter().position(|&s| s == var.slot) {
-                Some(o[i].0)
-            } else {
-                real::STATION_F_REQUEST.iter().position(|&s| s == var.slot).map(|i| o[i].1)
-            }
-        };
-        Some((pick(&self.eval(values, DT_DER))? - pick(&self.eval(values, -DT_DER))?) / (2.0 * DT_DER))
+        let x = self.held.current(raw_inputs(values));
+        let o = self.eval(&std::array::from_fn(|k| jet(x[k], self.held.der[k])));
+        if let Some(i) = real::STATION_U_ORIFICE.iter().position(|&s| s == var.slot) {
+            Some(o[i].0.eps)
+        } else {
+            real::STATION_F_REQUEST.iter().position(|&s| s == var.slot).map(|i| o[i].1.eps)
+        }
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

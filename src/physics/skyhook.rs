@@ -30,6 +30,16 @@
 //! Passive: u = 1, the strut as designed.
 //!
 //! The controller is static (algebraic): u follows its inputs at once (direct feedthrough).
+//!
+//! The laws are generic over the [`Scalar`] (`physics::scalar`): on dual numbers carrying the
+//! velocities' rates they give the exact rates of F_req and u. The laws switch (a sign condition
+//! turning a request on or off, the on-off variant's two states, the continuous variant's
+//! clamp): the rate is then the one-sided rate of the active branch, the one whose condition
+//! holds at the point itself, so 0 for the on-off command everywhere, 0 for a request that is
+//! off (v · v_s ≥ 0 for skyhook, v · v_u ≤ 0 for groundhook, the switching point included), and
+//! 0 for a command held at u_min or u_max.
+
+use super::scalar::{self, Scalar};
 
 /// Which damping law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,30 +113,31 @@ impl SkyhookParams {
 
     /// Requested damping-force magnitude F_req ≥ 0, N, from the strut rate `v`, the hull's
     /// velocity `v_s` at the mount and the wheel's `v_u` (see the module's conventions).
-    pub fn requested_force(&self, v: f64, v_s: f64, v_u: f64) -> f64 {
-        let sky = if v * v_s < 0.0 { self.c_sky * v_s.abs() } else { 0.0 };
-        let gnd = if v * v_u > 0.0 { self.c_gnd * v_u.abs() } else { 0.0 };
+    pub fn requested_force<S: Scalar>(&self, v: S, v_s: S, v_u: S) -> S {
+        let zero = S::from(0.0);
+        let sky = if v * v_s < 0.0 { v_s.abs() * self.c_sky } else { zero };
+        let gnd = if v * v_u > 0.0 { v_u.abs() * self.c_gnd } else { zero };
         match self.law {
-            Law::Passive => 0.0,
+            Law::Passive => zero,
             Law::Skyhook => sky,
             Law::Groundhook => gnd,
-            Law::Hybrid => self.alpha * sky + (1.0 - self.alpha) * gnd,
+            Law::Hybrid => sky * self.alpha + gnd * (1.0 - self.alpha),
         }
     }
 
     /// Orifice-area factor u commanded at (v, v_s, v_u).
-    pub fn command(&self, v: f64, v_s: f64, v_u: f64) -> f64 {
+    pub fn command<S: Scalar>(&self, v: S, v_s: S, v_u: S) -> S {
         if self.law == Law::Passive {
-            return 1.0;
+            return S::from(1.0);
         }
         let f = self.requested_force(v, v_s, v_u);
         if !(f > 0.0) {
-            return self.u_max;
+            return S::from(self.u_max);
         }
         match self.variant {
-            Variant::OnOff => self.u_min,
+            Variant::OnOff => S::from(self.u_min),
             // F = (C_v/u²) v² (eq. 3.9 with A_o → u A_o) solved for u.
-            Variant::Continuous => (v.abs() * (self.c_v / f).sqrt()).clamp(self.u_min, self.u_max),
+            Variant::Continuous => scalar::clamp(v.abs() * (S::from(self.c_v) / f).sqrt(), self.u_min, self.u_max),
         }
     }
 }

@@ -73,3 +73,59 @@ fn invalid_parameters_are_refused_naming_them() {
     let e = Skyhook::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
     assert!(e.message.contains("variant = 0"), "{}", e.message);
 }
+
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]): inputs linear in time (so that the held inputs'
+/// extrapolation is exact), every law and variant, the five stations in different branches
+/// (a request inside the command range, clamped at u_min, clamped at u_max, no request).
+#[test]
+fn output_derivatives_match_differences_along_the_trajectory() {
+    use crate::models::rate_check::{along_trajectory, assert_all, get};
+    use gen::enums::{control_law, control_variant};
+    // (v, v_mount, wheel v) at t_m = 0.5 s and their rates.
+    let at: [[f64; 3]; N] =
+        [[0.3, -0.3, 0.2], [-0.2, -0.1, 0.4], [0.05, -0.5, 0.1], [-0.4, 0.2, -0.3], [-0.15, 0.25, -0.05]];
+    let rate: [[f64; 3]; N] =
+        [[0.5, -0.4, 0.3], [0.2, 0.1, -0.3], [-0.1, 0.6, 0.2], [0.3, -0.2, 0.4], [0.4, -0.3, 0.1]];
+    let t_m = 0.5;
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        for i in 0..N {
+            for (k, slot) in [real::STATION_V[i], real::STATION_V_MOUNT[i], real::WHEEL_V[i]].into_iter().enumerate() {
+                v.reals[slot] = at[i][k] + rate[i][k] * (t - t_m);
+                d[slot] = rate[i][k];
+            }
+        }
+    };
+    let delta = 1e-4;
+    let mut worst = 0.0f64;
+    for (law, law_name) in [
+        (control_law::PASSIVE, "passive"),
+        (control_law::SKYHOOK, "skyhook"),
+        (control_law::GROUNDHOOK, "groundhook"),
+        (control_law::HYBRID, "hybrid"),
+    ] {
+        for (variant, variant_name) in
+            [(control_variant::ON_OFF, "on-off"), (control_variant::CONTINUOUS, "continuous")]
+        {
+            let mut v = values();
+            v.integers[gen::integer::MODE] = law;
+            v.integers[gen::integer::VARIANT] = variant;
+            let case = format!("{law_name} {variant_name}");
+            let s = along_trajectory::<Skyhook>(&v, &input, t_m, 0.05, delta);
+            worst = worst.max(assert_all(&case, &s, delta, 1.0));
+            if law == control_law::SKYHOOK {
+                // Station 1 requests F = c_sky |v_s| (v_s < 0): dF/dt = −c_sky v_s'.
+                assert_eq!(get(&s, "station[1].F_request").exact, -20_000.0 * rate[0][1]);
+                // Continuous: u = |v| √(C_v / F), so du/dt = u (v'/v − v_s'/(2 v_s)); on-off: 0.
+                let u = get(&s, "station[1].u_orifice");
+                let want = if variant == control_variant::CONTINUOUS {
+                    u.y[2] * (rate[0][0] / at[0][0] - 0.5 * rate[0][1] / at[0][1])
+                } else {
+                    0.0
+                };
+                assert!((u.exact - want).abs() <= 1e-12 * want.abs(), "{case}: {} vs {want}", u.exact);
+            }
+        }
+    }
+    println!("worst relative error {worst:.2e}");
+}

@@ -76,7 +76,7 @@ fn hybrid_weights_the_skyhook_and_groundhook_requests() {
     let sky = params(Law::Skyhook, Variant::Continuous);
     let gnd = params(Law::Groundhook, Variant::Continuous);
     // Both active: v > 0, v_s < 0, v_u > 0.
-    let (v, vs, vu) = (0.2, -0.3, 0.4);
+    let (v, vs, vu) = (0.2f64, -0.3, 0.4);
     let f = p.requested_force(v, vs, vu);
     let expected = 0.5 * 20_000.0 * 0.3 + 0.5 * 10_000.0 * 0.4;
     assert!((f - expected).abs() < 1e-9);
