@@ -32,8 +32,8 @@ impl Sampled {
 
 /// Runs `M` from `values` (start time 0) in steps of at most `h` to t_m − 2δ, then four steps of
 /// δ; `inputs(t, values, ders)` sets the inputs and their derivatives at each communication
-/// point t before its step. Returns every real output sampled at t_m + kδ with its derivative
-/// at t_m (queried after the step to t_m, before the next inputs are set).
+/// point t, after the step that reaches it and before the outputs there are read (as a master
+/// does). Returns every real output sampled at t_m + kδ with its derivative at t_m.
 pub fn along_trajectory<M: Model>(
     values: &Values,
     inputs: &dyn Fn(f64, &mut Values, &mut [f64]),
@@ -57,9 +57,10 @@ pub fn along_trajectory<M: Model>(
         outputs.iter().map(|var| Sampled { name: var.name, exact: f64::NAN, y: [f64::NAN; 5] }).collect();
     for (i, w) in points.windows(2).enumerate() {
         let (t, t_next) = (w[0], w[1]);
-        inputs(t, &mut v, &mut ders);
         let signal = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
         m.do_step(t, t_next - t, &v.clone(), &signal, &mut NoLog).expect("step");
+        // As a master does: the inputs at the new point, then the outputs there.
+        inputs(t_next, &mut v, &mut ders);
         m.outputs(&mut v);
         // t_next = t_m + (2 − k) δ
         let k = points.len() - 2 - i;

@@ -8,11 +8,19 @@
 //! step: x advances by v h + a h²/2 exactly). Outputs at x: y_R[i] = y(x) and dy_R[i] = dy/dx
 //! at point i; the output derivative of y_R[i] is its time rate (dy/dx · v, or the harmonic's
 //! rate), which a master passes on as the vehicle's input derivative.
+//!
+//! The output derivative of the slope dy_R[i] is exact, d/dt (dy/dx) = y″(x_i) v: for a road
+//! profile (random or table) the profile evaluated on a dual number carrying the distance's rate
+//! v ([`crate::physics::scalar`]; the tabulated random profile's and the table's interpolants
+//! are piecewise polynomials, so y″ is that of the interval to the right at a node), for the
+//! bump the semicircle's closed form [`bump_slope_rate`], for the harmonic terrain 0 (its slope
+//! is 0).
 
 use crate::model::{state_bytes, Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo};
 use crate::models::groups;
+use crate::physics::scalar::jet;
 use crate::physics::vehicle::geometry::N_STATIONS;
-use crate::physics::vehicle::terrain::{RoadInput, Terrain};
+use crate::physics::vehicle::terrain::{Bump, PathProfile, RoadInput, Terrain};
 
 /// Generated interface (build.rs from modelDescription/RoadProfile.xml).
 pub mod gen {
@@ -59,6 +67,38 @@ impl RoadProfile {
             _ => self.terrain.elevation_rates(self.t, x, 1.0, &flat),
         };
         (y, slope, rate)
+    }
+}
+
+/// Time rate of the bump's slope under point `i` after travelling `distance` at speed `v` (N18):
+/// the point at x_i = x_o + offset_i − X from the centre sees y = √(r_B² − x_i²) and the slope
+/// along the path dy/dX = x_i / y; with dx_i/dt = −v, d/dt (x_i / y) = −v (y² + x_i²)/y³ =
+/// −r_B² v / y³ on the bump, 0 off it (where the slope is 0).
+pub fn bump_slope_rate(bump: &Bump, i: usize, distance: f64, v: f64) -> f64 {
+    let y = bump.elevations(distance)[i];
+    if y > 0.0 {
+        -bump.r_b * bump.r_b * v / (y * y * y)
+    } else {
+        0.0
+    }
+}
+
+impl RoadProfile {
+    /// Time rate of the slope dy_R[i] at distance `x`, speed `v` (see the module).
+    fn slope_rate(&self, i: usize, x: f64, v: f64) -> f64 {
+        match &self.terrain {
+            Terrain::Path(p) => {
+                // The distance under point i as the path terrain computes it, carrying its rate v.
+                let s = jet(p.s_o + x, v) - p.offsets[i];
+                match p.profile() {
+                    PathProfile::Random(tab) => tab.eval(s).1.eps,
+                    PathProfile::Table(table) => table.eval(s).1.eps,
+                }
+            }
+            Terrain::Bump(b) => bump_slope_rate(b, i, x, v),
+            // The harmonic's slope is 0; an input terrain is refused at initialization.
+            Terrain::Harmonic(_) | Terrain::Input => 0.0,
+        }
     }
 }
 
@@ -143,14 +183,7 @@ impl Model for RoadProfile {
             return Some(self.eval(x, v).2[i]);
         }
         let i = real::DY_R.iter().position(|&s| s == var.slot)?;
-        // The slope's rate, differenced along the path over ±0.1 µs of travel.
-        let eps = 1e-7;
-        let at = |sign: f64| {
-            let mut m = self.clone();
-            m.t += sign * eps;
-            m.eval(x + sign * eps * v, v).1[i]
-        };
-        Some((at(1.0) - at(-1.0)) / (2.0 * eps))
+        Some(self.slope_rate(i, x, v))
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -129,3 +129,73 @@ fn state_round_trip_and_corruption() {
     bad[8..16].copy_from_slice(&f64::NAN.to_le_bytes());
     assert!(fresh.read_state(&bad).is_err());
 }
+
+/// Every real output's derivative (elevations and slopes) against central differences of the
+/// output along a simulated trajectory ([`crate::models::rate_check`]), on every terrain (bump
+/// with point 1 on its face, harmonic, random, table linear and spline) and both sources of the
+/// distance (the speed ramping, integrated; the distance as input).
+#[test]
+fn output_derivatives_match_differences_along_the_trajectory() {
+    use crate::models::rate_check::{along_trajectory, assert_all, get};
+    let dir = std::env::temp_dir().join(format!("road-profile-rates-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("profile.csv");
+    let table: String = (0..=80)
+        .map(|j| j as f64 * 0.5)
+        .map(|x| format!("{x} {}\n", 0.05 * (1.3 * x).sin() + 0.02 * (0.4 * x).cos()))
+        .collect();
+    std::fs::write(&file, table).unwrap();
+    // The speed v(t) = 2 + t m/s: x(t) = 2 t + t²/2.
+    let ramp = |t: f64, v: &mut Values, d: &mut [f64]| {
+        v.reals[real::V_X] = 2.0 + t;
+        d[real::V_X] = 1.0;
+    };
+    // The distance x(t) = 3 + 1.5 t m.
+    let distance = |t: f64, v: &mut Values, d: &mut [f64]| {
+        v.reals[real::X] = 3.0 + 1.5 * t;
+        d[real::X] = 1.5;
+    };
+    type Input<'a> = &'a dyn Fn(f64, &mut Values, &mut [f64]);
+    let (speed, dist) = (enums::xsource::SPEED, enums::xsource::DISTANCE);
+    let (linear, spline) = (enums::interpolation::LINEAR, enums::interpolation::SPLINE);
+    let (bump, harmonic, random, table) = (
+        enums::terrain_kind::BUMP,
+        enums::terrain_kind::HARMONIC,
+        enums::terrain_kind::RANDOM,
+        enums::terrain_kind::TABLE,
+    );
+    let cases: [(&str, i32, i32, i32, Input, f64); 7] = [
+        // At 0.95 s point 1 is 0.149 m before the bump's centre (x_o = 2.5 m, r_B = 0.2032 m).
+        ("bump", bump, linear, speed, &ramp, 0.95),
+        ("harmonic", harmonic, linear, speed, &ramp, 0.3),
+        ("random", random, linear, speed, &ramp, 1.7),
+        ("random, distance input", random, linear, dist, &distance, 0.4),
+        ("table, linear", table, linear, speed, &ramp, 1.3),
+        ("table, spline", table, spline, speed, &ramp, 1.3),
+        ("table, spline, distance input", table, spline, dist, &distance, 0.4),
+    ];
+    // 10 µs: the windows (±20 µs at ≤ 4 m/s, 0.08 mm) stay between the random profile's grid
+    // nodes (5.5 mm apart), where the slope's derivative of its interpolant jumps.
+    let delta = 1e-5;
+    let mut worst = 0.0f64;
+    for (case, kind, interpolation, source, input, t_m) in cases {
+        let mut v = values();
+        v.integers[integer::TERRAIN_KIND] = kind;
+        v.integers[integer::TERRAIN_INTERPOLATION] = interpolation;
+        v.strings[gen::string::TERRAIN_FILE] = file.to_string_lossy().into_owned();
+        v.integers[integer::X_SOURCE] = source;
+        let s = along_trajectory::<RoadProfile>(&v, input, t_m, 0.01, delta);
+        worst = worst.max(assert_all(case, &s, delta, 1e-3));
+        if kind == bump {
+            // d/dt of the slope x_1/y on the bump: −r_B² v / y³ (v = 2.95 m/s).
+            let (y, r) = (get(&s, "y_R[1]").y[2], v.reals[real::TERRAIN_R_B]);
+            let want = -r * r * 2.95 / (y * y * y);
+            assert!((get(&s, "dy_R[1]").exact - want).abs() < 1e-12 * want.abs(), "{case}: {want}");
+        }
+        if kind == random || (kind == table && interpolation == spline) {
+            assert!(get(&s, "dy_R[3]").exact.abs() > 1e-3, "{case}: a slope that moves");
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    println!("worst relative error {worst:.2e}");
+}

@@ -239,20 +239,29 @@ impl RandomProfile {
     /// round-off of the rotation stays ~10⁻¹³ of the amplitude). For spectra and tables.
     pub fn sample(&self, x0: f64, dx: f64, len: usize) -> (Vec<f64>, Vec<f64>) {
         const BLOCK: usize = 1024;
-        let mut y = vec![0.0; len];
-        let mut dy = vec![0.0; len];
+        let mut nodes = vec![(0.0, 0.0); len];
+        for (b, run) in nodes.chunks_mut(BLOCK).enumerate() {
+            self.add_by_rotation(x0 + (b * BLOCK) as f64 * dx, dx, run);
+        }
+        nodes.into_iter().unzip()
+    }
+
+    /// Adds (y, dy/dx) at x_start + j dx to `out[j]`, j = 0..out.len(): each harmonic's phasor
+    /// starts from `sin_cos` at x_start and is rotated from node to node by one complex
+    /// multiplication (by e^{i k dx}); each node sums the harmonics in their order. The one
+    /// implementation of [`Self::sample`] and of the tabulated profile's blocks
+    /// ([`super::TabulatedProfile`]).
+    pub fn add_by_rotation(&self, x_start: f64, dx: f64, out: &mut [(f64, f64)]) {
         for ((k, a), phi) in self.k.iter().zip(&self.a).zip(&self.phi) {
             let (rs, rc) = (k * dx).sin_cos();
-            for start in (0..len).step_by(BLOCK) {
-                let (mut s, mut c) = (k * (x0 + start as f64 * dx) + phi).sin_cos();
-                for j in start..(start + BLOCK).min(len) {
-                    y[j] += a * c;
-                    dy[j] -= a * k * s;
-                    (c, s) = (c * rc - s * rs, s * rc + c * rs);
-                }
+            let (mut s, mut c) = (k * x_start + phi).sin_cos();
+            let ak = a * k;
+            for node in out.iter_mut() {
+                node.0 += a * c;
+                node.1 -= ak * s;
+                (c, s) = (c * rc - s * rs, s * rc + c * rs);
             }
         }
-        (y, dy)
     }
 }
 

@@ -8,6 +8,7 @@
 //! the measured stretch sees flat ground at the end heights).
 
 use super::RoadProfile;
+use crate::physics::scalar::Scalar;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -123,28 +124,33 @@ impl TableProfile {
         (self.x[0], self.x[self.x.len() - 1])
     }
 
-    /// Elevation (m) and slope at distance `x` (m); ends held.
-    pub fn eval(&self, x: f64) -> (f64, f64) {
+    /// Elevation (m) and slope at distance `x` (m); ends held. Generic over the [`Scalar`]:
+    /// with `x` a dual number carrying the rate ds/dt = v, the slope carries its time rate y″ v
+    /// (0 on a linear table and beyond the ends; at a node, where a linear table's slope jumps,
+    /// the interval to the right).
+    pub fn eval<S: Scalar>(&self, x: S) -> (S, S) {
         let n = self.x.len();
+        let zero = S::from(0.0);
         if !(x > self.x[0]) {
-            return (self.y[0], 0.0);
+            return (S::from(self.y[0]), zero);
         }
         if x >= self.x[n - 1] {
-            return (self.y[n - 1], 0.0);
+            return (S::from(self.y[n - 1]), zero);
         }
         // Interval i: x_i ≤ x < x_{i+1}.
-        let i = self.x.partition_point(|&xi| xi <= x) - 1;
+        let xr = x.re();
+        let i = self.x.partition_point(|&xi| xi <= xr) - 1;
         let (x0, x1, y0, y1) = (self.x[i], self.x[i + 1], self.y[i], self.y[i + 1]);
         let h = x1 - x0;
         if self.m.is_empty() {
             let s = (y1 - y0) / h;
-            return (y0 + s * (x - x0), s);
+            return ((x - x0) * s + y0, S::from(s));
         }
         let (m0, m1) = (self.m[i], self.m[i + 1]);
-        let (t, u) = (x - x0, x1 - x);
+        let (t, u) = (x - x0, S::from(x1) - x);
         let (c0, c1) = (y0 / h - m0 * h / 6.0, y1 / h - m1 * h / 6.0);
-        let y = (m0 * u * u * u + m1 * t * t * t) / (6.0 * h) + c0 * u + c1 * t;
-        let dy = (m1 * t * t - m0 * u * u) / (2.0 * h) - c0 + c1;
+        let y = (u * m0 * u * u + t * m1 * t * t) / (6.0 * h) + u * c0 + t * c1;
+        let dy = (t * m1 * t - u * m0 * u) / (2.0 * h) - c0 + c1;
         (y, dy)
     }
 }
@@ -192,7 +198,7 @@ mod tests {
         let t = "# distance m, elevation m\n\n0, 0.0\n1.0\t0.1  # a note\n 2 ,0.3\n3 0.0\n";
         let p = TableProfile::parse(t, Interpolation::Linear).unwrap();
         assert_eq!(p.range(), (0.0, 3.0));
-        let (y, s) = p.eval(1.5);
+        let (y, s) = p.eval(1.5f64);
         assert!((y - 0.2).abs() < 1e-15 && (s - 0.2).abs() < 1e-15);
         // Held ends.
         assert_eq!(p.eval(-5.0), (0.0, 0.0));
@@ -221,11 +227,11 @@ mod tests {
     #[test]
     fn natural_spline_hand_computed() {
         let p = TableProfile::parse("0 0\n1 1\n2 0\n", Interpolation::CubicSpline).unwrap();
-        assert!((p.eval(0.5).0 - 0.6875).abs() < 1e-15);
-        assert!((p.eval(1.5).0 - 0.6875).abs() < 1e-15);
-        assert!((p.eval(1e-12).1 - 1.5).abs() < 1e-9);
-        assert!((p.eval(1.0).0 - 1.0).abs() < 1e-15);
-        assert!(p.eval(1.0).1.abs() < 1e-15);
+        assert!((p.eval(0.5f64).0 - 0.6875).abs() < 1e-15);
+        assert!((p.eval(1.5f64).0 - 0.6875).abs() < 1e-15);
+        assert!((p.eval(1e-12f64).1 - 1.5).abs() < 1e-9);
+        assert!((p.eval(1.0f64).0 - 1.0).abs() < 1e-15);
+        assert!(p.eval(1.0f64).1.abs() < 1e-15);
     }
 
     /// A fine table of a smooth function: spline error O(h⁴), slope continuous at the nodes.
@@ -238,7 +244,7 @@ mod tests {
             assert!((y - f64::sin(x)).abs() < 1e-6, "{x}");
             assert!((s - f64::cos(x)).abs() < 1e-4, "{x}");
         }
-        let node = 3.0;
+        let node = 3.0f64;
         let (l, r) = (p.eval(node - 1e-9).1, p.eval(node + 1e-9).1);
         assert!((l - r).abs() < 1e-7);
     }

@@ -27,8 +27,12 @@
 //!   Σ|A_k|). [`TabulatedProfile::error_bound`] returns both. For 64 nodes per shortest
 //!   wavelength each harmonic's relative error is below (2π/64)⁴/384 = 2.4·10⁻⁷ (elevation) and
 //!   √3/216·(2π/64)³ = 7.6·10⁻⁶ (slope).
+//! - **Rates.** [`TabulatedProfile::eval`] is generic over the [`Scalar`]: a distance carrying
+//!   its rate v gives the slope's time rate p″ v (p″ linear on each interval, one-sided from the
+//!   right at a node).
 
 use super::{RandomProfile, RoadProfile};
+use crate::physics::scalar::Scalar;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
@@ -103,24 +107,14 @@ impl TabulatedProfile {
     }
 
     /// Nodes j0 … j0 + BLOCK of block `b`: rotation from the first node, the last evaluated
-    /// directly (the first node of block b + 1, the same code and the same x).
+    /// directly (the first node of block b + 1, the same code and the same x), both by
+    /// [`RandomProfile::add_by_rotation`].
     fn fill(&self, b: i64) -> Block {
         let j0 = b * BLOCK as i64;
         let mut nodes = vec![(0.0, 0.0); BLOCK + 1];
-        let x0 = j0 as f64 * self.h;
-        for (k, (a, phi)) in self.profile.wavenumbers().zip(self.profile.amplitudes().zip(self.profile.phases())) {
-            let (rs, rc) = (k * self.h).sin_cos();
-            let (mut s, mut c) = (k * x0 + phi).sin_cos();
-            let ak = a * k;
-            for node in nodes.iter_mut().take(BLOCK) {
-                node.0 += a * c;
-                node.1 -= ak * s;
-                (c, s) = (c * rc - s * rs, s * rc + c * rs);
-            }
-            let (s, c) = (k * ((j0 + BLOCK as i64) as f64 * self.h) + phi).sin_cos();
-            nodes[BLOCK].0 += a * c;
-            nodes[BLOCK].1 -= ak * s;
-        }
+        let (run, last) = nodes.split_at_mut(BLOCK);
+        self.profile.add_by_rotation(j0 as f64 * self.h, self.h, run);
+        self.profile.add_by_rotation((j0 + BLOCK as i64) as f64 * self.h, self.h, last);
         nodes.into()
     }
 
@@ -139,29 +133,50 @@ impl TabulatedProfile {
 
     /// y(x_i) and dy/dx(x_i) for every x_i of `xs` into `y`, `dy` (one lock for all points).
     pub fn eval_many(&self, xs: &[f64], y: &mut [f64], dy: &mut [f64]) {
-        // A poisoned lock still holds a consistent map (blocks are inserted whole).
-        let mut map = self.blocks.lock().unwrap_or_else(|e| e.into_inner());
+        let mut map = self.lock();
         for (i, &x) in xs.iter().enumerate() {
-            let u = x / self.h;
-            let jf = u.floor();
-            let t = u - jf;
-            let j = jf as i64;
-            let (b, l) = (j.div_euclid(BLOCK as i64), j.rem_euclid(BLOCK as i64) as usize);
-            let nodes = self.block(&mut map, b);
-            let ((y0, d0), (y1, d1)) = (nodes[l], nodes[l + 1]);
-            let h = self.h;
-            // cubic Hermite basis on [0, 1] and its derivative
-            let t2 = t * t;
-            let (h00, h10, h01, h11) = (
-                (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t),
-                t * (1.0 - t) * (1.0 - t),
-                t2 * (3.0 - 2.0 * t),
-                t2 * (t - 1.0),
-            );
-            y[i] = h00 * y0 + h10 * h * d0 + h01 * y1 + h11 * h * d1;
-            let (g00, g10, g11) = (6.0 * (t2 - t), 3.0 * t2 - 4.0 * t + 1.0, 3.0 * t2 - 2.0 * t);
-            dy[i] = g00 * (y0 - y1) / h + g10 * d0 + g11 * d1;
+            (y[i], dy[i]) = self.interpolate(&mut map, x);
         }
+    }
+
+    /// y(x) and dy/dx(x) at one distance, on any [`Scalar`]: with `x` a dual number carrying
+    /// the rate ds/dt = v, the slope carries its time rate y″(x) v (y″ of the interpolant:
+    /// linear on each interval, so at a node, where y″ jumps, the rate is that of the interval
+    /// to the right). The same bits as [`Self::eval_many`] on `f64`.
+    pub fn eval<S: Scalar>(&self, x: S) -> (S, S) {
+        self.interpolate(&mut self.lock(), x)
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<i64, Block>> {
+        // A poisoned lock still holds a consistent map (blocks are inserted whole).
+        self.blocks.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The cubic Hermite interpolant and its derivative at `x`, generic over the [`Scalar`]
+    /// (constants on the right: the `f64` path is the plain formula's bits).
+    #[inline]
+    fn interpolate<S: Scalar>(&self, map: &mut HashMap<i64, Block>, x: S) -> (S, S) {
+        let u = x / self.h;
+        let jf = u.re().floor();
+        let t = u - jf;
+        let j = jf as i64;
+        let (b, l) = (j.div_euclid(BLOCK as i64), j.rem_euclid(BLOCK as i64) as usize);
+        let nodes = self.block(map, b);
+        let ((y0, d0), (y1, d1)) = (nodes[l], nodes[l + 1]);
+        let h = self.h;
+        // cubic Hermite basis on [0, 1] and its derivative
+        let one = S::from(1.0);
+        let t2 = t * t;
+        let (h00, h10, h01, h11) = (
+            (t * 2.0 + 1.0) * (one - t) * (one - t),
+            t * (one - t) * (one - t),
+            t2 * (S::from(3.0) - t * 2.0),
+            t2 * (t - 1.0),
+        );
+        let y = h00 * y0 + h10 * h * d0 + h01 * y1 + h11 * h * d1;
+        let (g00, g10, g11) = ((t2 - t) * 6.0, t2 * 3.0 - t * 4.0 + 1.0, t2 * 3.0 - t * 2.0);
+        let dy = g00 * (y0 - y1) / h + g10 * d0 + g11 * d1;
+        (y, dy)
     }
 
     /// The blocks held now (for tests of the bounded cache).
@@ -172,9 +187,7 @@ impl TabulatedProfile {
 
 impl RoadProfile for TabulatedProfile {
     fn eval(&self, x: f64) -> (f64, f64) {
-        let (mut y, mut dy) = ([0.0], [0.0]);
-        self.eval_many(&[x], &mut y, &mut dy);
-        (y[0], dy[0])
+        TabulatedProfile::eval(self, x)
     }
 
     fn eval_at_offsets(&self, x: f64, offsets: &[f64], y: &mut [f64], dy: &mut [f64]) {
