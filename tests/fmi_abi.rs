@@ -474,3 +474,38 @@ fn string_parameters_are_set_and_read_back() {
         assert!(f.logged(&format!("{} is a fixed parameter", var.name)));
     }
 }
+
+/// The companion FMUs (Driveline, SkyhookController, RoadProfile) answer
+/// fmi2GetRealOutputDerivatives of order 1 for every real output through the C ABI, and refuse
+/// order 2 (maxOutputDerivativeOrder = 1), naming the variable, as before their derivatives
+/// became exact.
+#[test]
+fn companions_give_first_output_derivatives_and_refuse_the_second() {
+    for id in ["Driveline", "SkyhookController", "RoadProfile"] {
+        let e = models().iter().find(|e| e.info.identifier == id).expect("a registered companion");
+        let f = Fmu::new(e);
+        f.init();
+        run(&f, 0.0, 20, 1e-2);
+        let outputs = vrs(e.info, VarType::Real, Causality::Output);
+        let mut d = vec![f64::NAN; outputs.len()];
+        let first = vec![1; outputs.len()];
+        // SAFETY: `f.c` is a live test instance; the arrays are locals of `outputs.len()` elements.
+        let st = unsafe {
+            (api().GetRealOutputDerivatives)(f.c, outputs.as_ptr(), outputs.len(), first.as_ptr(), d.as_mut_ptr())
+        };
+        assert_eq!(st, OK, "{id}: {:?}", f.records());
+        assert!(d.iter().all(|x| x.is_finite()), "{id}: {d:?}");
+        for &vr in &outputs {
+            let name = e.info.variables.iter().find(|v| v.vr == vr).unwrap().name;
+            let mut x = f64::NAN;
+            // SAFETY: `f.c` is a live test instance; pointers are locals that outlive the call.
+            let st = unsafe { (api().GetRealOutputDerivatives)(f.c, &vr, 1, &2, &mut x) };
+            assert_eq!(st, ERROR, "{id}: order 2 of {name}");
+            assert!(
+                f.logged(&format!("derivative order 2 of {name} is not supported (maxOutputDerivativeOrder = 1)")),
+                "{id}: {:?}",
+                f.records()
+            );
+        }
+    }
+}
