@@ -9,6 +9,9 @@
 //! Writing rules that keep the `f64` path bit-identical to plain `f64` code: a constant goes on
 //! the right of `*` and `+` (IEEE multiplication and addition commute exactly), `f64 / x`
 //! becomes `S::from(c) / x`, and branches test the real part (`x > 0.0` compares it).
+//! The real part of a dual quotient is a · (1/b) (num-dual divides through the reciprocal), so
+//! on the dual path a value can differ from the `f64` one by an ulp: report values from the
+//! `f64` path and only the rates from the dual one.
 
 pub use num_dual::{Dual64, DualNum, DualStruct};
 

@@ -186,3 +186,41 @@ fn the_step_limit_predicts_the_corner_and_the_throttle_saturation() {
     let (y, dy) = ([0.0, 0.0, 0.0], [0.0, 0.0, 0.25 * 0.5]);
     assert!((crate::solver::OdeSystem::step_limit(&speed, 1.0, &y, &dy) - 4.0).abs() < 1e-12);
 }
+
+/// On dual numbers the outputs' real parts are the `f64` outputs (one formula for the value and
+/// its rate) to within a few ulps (num-dual divides by multiplying with the reciprocal; the
+/// FMU's values come from the `f64` path), over every branch: throttle input inside and beyond ±1, speeds on
+/// both sides of the corner and inside the rolling band, the schedule before, on and after its
+/// ramp, the controller saturated and not.
+#[test]
+fn dual_values_are_the_f64_values() {
+    use crate::physics::scalar::jet;
+    let p = DrivelineParams { f_r: 0.03, grade: 0.05, c_d_a: 3.0, ..bare() };
+    let schedule = SpeedSchedule { v_0: 1.0, v_target: -3.0, a_ref: 0.7, t_start: 1.0 };
+    let controller = SpeedController { k_p: 0.8, k_i: 0.2 };
+    for source in [
+        ThrottleSource::Input { t_c: 0.5, tau_c: 0.4, dtau: 0.9 },
+        ThrottleSource::Input { t_c: 0.5, tau_c: -1.3, dtau: 0.2 },
+        ThrottleSource::Speed { schedule, controller },
+    ] {
+        let sys = Longitudinal { params: p, source };
+        for i in 0..400 {
+            let t = i as f64 * 0.02;
+            let y = [0.3 * t, -8.0 + 0.041 * i as f64, 0.5 - 0.003 * i as f64];
+            let o = sys.outputs(t, &y);
+            let d = sys.outputs(jet(t, 1.0), &y.map(|x| jet(x, 0.7)));
+            for (a, b) in [
+                (o.x, d.x),
+                (o.v, d.v),
+                (o.a, d.a),
+                (o.throttle, d.throttle),
+                (o.f_tractive, d.f_tractive),
+                (o.f_resistance, d.f_resistance),
+                (o.v_ref, d.v_ref),
+            ] {
+                let same = a.to_bits() == b.re.to_bits() || (a - b.re).abs() <= 4.0 * f64::EPSILON * a.abs();
+                assert!(same, "{source:?} at t = {t}, y = {y:?}: {a} vs {}", b.re);
+            }
+        }
+    }
+}

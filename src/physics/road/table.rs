@@ -248,4 +248,33 @@ mod tests {
         let (l, r) = (p.eval(node - 1e-9).1, p.eval(node + 1e-9).1);
         assert!((l - r).abs() < 1e-7);
     }
+
+    /// On a dual number the real part is the `f64` evaluation bit for bit; the slope's rate is
+    /// y″ v: 0 on a linear table, the spline's y″ = (M_i (x_{i+1} − x) + M_{i+1} (x − x_i))/h_i
+    /// times v (for the table of the hand-computed spline above, M = (0, −3, 0)).
+    #[test]
+    fn dual_evaluation_gives_the_same_values_and_the_slope_rate() {
+        use crate::physics::scalar::jet;
+        let linear = TableProfile::parse("0 0\n1 1\n2 0\n", Interpolation::Linear).unwrap();
+        let spline = TableProfile::parse("0 0\n1 1\n2 0\n", Interpolation::CubicSpline).unwrap();
+        let v = 2.0;
+        for i in 0..100 {
+            let x = -0.5 + 0.031 * i as f64;
+            for p in [&linear, &spline] {
+                let (y, dy) = p.eval(x);
+                let (yd, dyd) = p.eval(jet(x, v));
+                assert_eq!((y.to_bits(), dy.to_bits()), (yd.re.to_bits(), dyd.re.to_bits()), "x = {x}");
+                assert!((yd.eps - dy * v).abs() <= 1e-12 * v, "x = {x}: {} vs {}", yd.eps, dy * v);
+            }
+            assert_eq!(linear.eval(jet(x, v)).1.eps, 0.0);
+            let m = if x <= 0.0 || x >= 2.0 {
+                0.0
+            } else if x < 1.0 {
+                -3.0 * x
+            } else {
+                -3.0 * (2.0 - x)
+            };
+            assert!((spline.eval(jet(x, v)).1.eps - m * v).abs() < 1e-12, "x = {x}");
+        }
+    }
 }

@@ -324,4 +324,33 @@ mod tests {
             }
         }
     }
+
+    /// On a dual number the real part is the `f64` evaluation bit for bit, and the slope's rate
+    /// is p″ v: against the exact profile's y″ = −Σ k² A_k cos(k x + φ_k) within the cubic
+    /// Hermite interpolant's error of the second derivative, h²/12 · M4 (M4 = Σ k⁴ |A_k|; the
+    /// classical bound for p″ of a C⁴ function, e.g. Birkhoff & Priver 1967, is below it).
+    #[test]
+    fn dual_evaluation_gives_the_same_values_and_the_slope_rate() {
+        use crate::physics::scalar::jet;
+        let p = profile(RoadClass::D, 42);
+        let tab = TabulatedProfile::new(p.clone());
+        let h = tab.spacing();
+        let m4: f64 = p.wavenumbers().zip(p.amplitudes()).map(|(k, a)| k.powi(4) * a.abs()).sum();
+        let v = 3.5;
+        for i in 0..2000 {
+            let x = -20.0 + i as f64 * 0.0771;
+            let (y, dy) = RoadProfile::eval(&tab, x);
+            let (yd, dyd) = tab.eval(jet(x, v));
+            assert_eq!((y.to_bits(), dy.to_bits()), (yd.re.to_bits(), dyd.re.to_bits()), "x = {x}");
+            // The elevation's rate is the slope times v, up to the round-off of the two forms
+            // of the interpolant's derivative (ε (|y_j|/h + |y′_j|) v ≈ 10⁻¹⁴ here).
+            assert!((yd.eps - dy * v).abs() <= 1e-12 * v, "x = {x}: {} vs {}", yd.eps, dy * v);
+            let exact: f64 = p
+                .wavenumbers()
+                .zip(p.amplitudes().zip(p.phases()))
+                .map(|(k, (a, phi))| -k * k * a * (k * x + phi).cos())
+                .sum();
+            assert!((dyd.eps - exact * v).abs() <= h * h / 12.0 * m4 * v, "x = {x}: {} vs {}", dyd.eps, exact * v);
+        }
+    }
 }

@@ -118,3 +118,27 @@ fn validation_names_the_parameter() {
     assert_eq!(SkyhookParams { c_sky: f64::NAN, ..ok }.validate().unwrap_err().name, "c_sky");
     assert_eq!(SkyhookParams { c_v: 0.0, ..ok }.validate().unwrap_err().name, "C_v");
 }
+
+/// On dual numbers the laws' real parts are the `f64` values to within a few ulps (num-dual
+/// divides by multiplying with the reciprocal; the FMU's values come from the `f64` path), on
+/// every law, variant and branch.
+#[test]
+fn dual_values_are_the_f64_values() {
+    use crate::physics::scalar::jet;
+    for law in [Law::Passive, Law::Skyhook, Law::Groundhook, Law::Hybrid] {
+        for variant in [Variant::OnOff, Variant::Continuous] {
+            let p = params(law, variant);
+            for i in 0..500 {
+                let x = i as f64;
+                let (v, vs, vu) = ((0.37 * x).sin() * 0.5, (0.23 * x).cos() * 0.4, (0.11 * x).sin() * 0.3);
+                let (dv, dvs, dvu) = (jet(v, 0.3), jet(vs, -0.2), jet(vu, 0.1));
+                for (a, b) in [
+                    (p.command(v, vs, vu), p.command(dv, dvs, dvu).re),
+                    (p.requested_force(v, vs, vu), p.requested_force(dv, dvs, dvu).re),
+                ] {
+                    assert!((a - b).abs() <= 4.0 * f64::EPSILON * a.abs(), "{law:?} {variant:?}: {a} vs {b}");
+                }
+            }
+        }
+    }
+}
