@@ -68,7 +68,8 @@ fn invalid_parameters_are_refused_naming_them() {
     let mut v = values();
     v.integers[gen::integer::MODE] = 3;
     let e = Driveline::initialize(&v, &experiment(), &mut Capture::default()).unwrap_err();
-    assert!(e.message.contains("mode = 3"), "{}", e.message);
+    // Every item named as modelDescription/Driveline.xml's DrivelineMode names it.
+    assert_eq!(e.message, "parameter mode = 3 is invalid: valid items 1 (throttle_input), 2 (speed_control)");
 }
 
 #[test]

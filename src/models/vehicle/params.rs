@@ -5,7 +5,7 @@ use super::gen::groups::{STRUT_PARAMS, TERRAIN};
 use super::gen::INFO;
 use super::gen::{enums, integer, real};
 use crate::model::{Experiment, ModelError, Values};
-use crate::models::groups::{self, invalid_item, number, real_name};
+use crate::models::groups::{self, number, real_name};
 use crate::physics::vehicle::damper::Damper;
 use crate::physics::vehicle::dynamics::VehicleParams;
 use crate::physics::vehicle::geometry::{VehicleGeometry, N_STATIONS};
@@ -17,22 +17,20 @@ use crate::physics::vehicle::torsion_bar::TorsionBar;
 use crate::physics::vehicle::track::TrackParams;
 use crate::physics::vehicle::{ParamError, StationKind};
 
-/// The station kind of every station (`station[i].kind`).
+/// The station kind of every station (`station[i].kind`); an unknown code is refused naming
+/// the station's variable and every valid item.
 pub(super) fn kinds_of(values: &Values) -> Result<[StationKind; N_STATIONS], ModelError> {
     let mut kinds = [StationKind::TorsionBar; N_STATIONS];
-    for (i, &slot) in integer::STATION_KIND.iter().enumerate() {
-        let code = values.integers[slot];
-        kinds[i] = StationKind::from_code(code).ok_or_else(|| {
-            invalid_item(
-                groups::integer_name(&INFO, slot),
-                code,
-                &[
-                    (enums::station_kind::TORSION_BAR, "torsion_bar"),
-                    (enums::station_kind::TORSION_BAR_DAMPER, "torsion_bar_damper"),
-                    (enums::station_kind::HYDROPNEUMATIC, "hydropneumatic"),
-                ],
-            )
-        })?;
+    for (kind, &slot) in kinds.iter_mut().zip(&integer::STATION_KIND) {
+        *kind = groups::choose(
+            groups::integer_name(&INFO, slot),
+            values.integers[slot],
+            &[
+                (enums::station_kind::TORSION_BAR, "torsion_bar", StationKind::TorsionBar),
+                (enums::station_kind::TORSION_BAR_DAMPER, "torsion_bar_damper", StationKind::TorsionBarDamper),
+                (enums::station_kind::HYDROPNEUMATIC, "hydropneumatic", StationKind::Hydropneumatic),
+            ],
+        )?;
     }
     Ok(kinds)
 }
@@ -46,17 +44,14 @@ fn per_station(values: &Values, slots: &[usize; N_STATIONS]) -> [f64; N_STATIONS
 /// `strut.fluid` or `strut.sizing` code is an error).
 pub(super) fn vehicle_params(values: &Values, kinds: [StationKind; N_STATIONS]) -> Result<VehicleParams, ModelError> {
     let r = &values.reals;
-    let sizing = match values.integers[integer::STRUT_SIZING] {
-        enums::strut_sizing::THESIS_A5 => Sizing::ThesisA5,
-        enums::strut_sizing::EQUILIBRIUM => Sizing::Equilibrium,
-        code => {
-            return Err(invalid_item(
-                groups::integer_name(&INFO, integer::STRUT_SIZING),
-                code,
-                &[(enums::strut_sizing::THESIS_A5, "thesis_a5"), (enums::strut_sizing::EQUILIBRIUM, "equilibrium")],
-            ))
-        }
-    };
+    let sizing = groups::choose(
+        groups::integer_name(&INFO, integer::STRUT_SIZING),
+        values.integers[integer::STRUT_SIZING],
+        &[
+            (enums::strut_sizing::EQUILIBRIUM, "equilibrium", Sizing::Equilibrium),
+            (enums::strut_sizing::THESIS_A5, "thesis_A5", Sizing::ThesisA5),
+        ],
+    )?;
     Ok(VehicleParams {
         geometry: VehicleGeometry {
             l_cg: r[real::HULL_L_CG],
@@ -195,4 +190,71 @@ pub(super) fn param_error(e: &ParamError) -> ModelError {
 /// The driver's seat on the hull (`driver.L`, `driver.H`).
 pub(super) fn driver_of(values: &Values, g: &VehicleGeometry) -> Result<HullPoint, ModelError> {
     HullPoint::driver(values.reals[real::DRIVER_L], values.reals[real::DRIVER_H], g).map_err(|e| param_error(&e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The items `(value, name)` of the enumeration type `ty` in the packaged model description.
+    fn xml_items(ty: &str) -> Vec<(i32, String)> {
+        let xml = super::super::gen::MODEL_DESCRIPTION;
+        let start = xml.find(&format!("<SimpleType name=\"{ty}\"")).expect("the type");
+        let block = &xml[start..start + xml[start..].find("</SimpleType>").unwrap()];
+        block
+            .split("<Item ")
+            .skip(1)
+            .map(|item| {
+                let attr = |a: &str| item.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap();
+                (attr("value").parse().unwrap(), attr("name").to_string())
+            })
+            .collect()
+    }
+
+    fn message_listing(name: &str, code: i32, items: &[(i32, String)]) -> String {
+        let items: Vec<String> = items.iter().map(|(c, n)| format!("{c} ({n})")).collect();
+        format!("parameter {name} = {code} is invalid: valid items {}", items.join(", "))
+    }
+
+    /// Every station kind code of the XML gives the physics's own kind for it
+    /// (`StationKind::from_code`); an unknown code is refused naming the station's variable and
+    /// every item as the XML names them.
+    #[test]
+    fn station_kinds_through_choose_name_every_item() {
+        let items = xml_items("StationKind");
+        assert_eq!(items.len(), 3);
+        for (code, _) in &items {
+            let mut v = Values::from_start(&INFO);
+            v.integers[integer::STATION_KIND[2]] = *code;
+            assert_eq!(kinds_of(&v).unwrap()[2], StationKind::from_code(*code).unwrap());
+        }
+        for (station, bad) in [(0, 0), (3, 7)] {
+            let mut v = Values::from_start(&INFO);
+            v.integers[integer::STATION_KIND[station]] = bad;
+            let e = kinds_of(&v).unwrap_err();
+            assert_eq!(e.message, message_listing(&format!("station[{}].kind", station + 1), bad, &items));
+        }
+    }
+
+    /// `strut.sizing`: each XML item gives the sizing of its name; an unknown code is refused
+    /// listing the items as the XML names them.
+    #[test]
+    fn strut_sizing_through_choose_names_every_item() {
+        let items = xml_items("StrutSizing");
+        let kinds = [StationKind::Hydropneumatic; N_STATIONS];
+        for (code, name) in &items {
+            let mut v = Values::from_start(&INFO);
+            v.integers[integer::STRUT_SIZING] = *code;
+            let want = match name.as_str() {
+                "equilibrium" => Sizing::Equilibrium,
+                "thesis_A5" => Sizing::ThesisA5,
+                other => panic!("an item {other} the glue does not know"),
+            };
+            assert_eq!(vehicle_params(&v, kinds).unwrap().sizing, want);
+        }
+        let mut v = Values::from_start(&INFO);
+        v.integers[integer::STRUT_SIZING] = 3;
+        let e = vehicle_params(&v, kinds).unwrap_err();
+        assert_eq!(e.message, message_listing("strut.sizing", 3, &items));
+    }
 }
