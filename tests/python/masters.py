@@ -11,7 +11,8 @@ out of pytest's process, and a crash there fails one test, not the session):
     python masters.py {libcosim|ecos|fmpy} SPEC.json RESULT.json
 
 SPEC: ``{"step": h [s], "steps": n, "integers": {"inst::var": v}, "reals": {"inst::var": v},
-"strings": {"inst::var": text}, "observe": ["inst::var"]}`` with either ``"models": {instance:
+"strings": {"inst::var": text}, "observe": ["inst::var"], "observe_booleans": ["inst::var"]}``
+(Real and Boolean outputs read after each step; the Booleans optional) with either ``"models": {instance:
 fmu_path}`` and ``"connections": [["inst::out", "inst::in"], ...]`` (libcosim, ecos) or
 ``"ssp": path`` (every master). A key is the instance name, ``::`` (or the first dot) and the
 variable name. fmpy only: ``derivatives`` passes first-order input derivatives, ``iterations``
@@ -82,12 +83,15 @@ def run_libcosim(spec: dict) -> dict:
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
     watched = [(key, *ref(key, CosimVariableType.REAL)) for key in spec["observe"]]
-    out: dict = {"time": []} | {key: [] for key in spec["observe"]}
+    flags = [(key, *ref(key, CosimVariableType.BOOLEAN)) for key in spec.get("observe_booleans", [])]
+    out: dict = {"time": []} | {key: [] for key in spec["observe"] + spec.get("observe_booleans", [])}
     for _ in range(spec["steps"]):
         assert ex.step(), f"libcosim step failed: {get_last_error_message()}"
         out["time"].append(ex.status().current_time * 1e-9)
         for key, slave, vr in watched:
             out[key].append(observer.last_real_values(slave, [vr])[0])
+        for key, slave, vr in flags:
+            out[key].append(bool(observer.last_boolean_values(slave, [vr])[0]))
     return out
 
 
@@ -117,12 +121,14 @@ def run_ecos(spec: dict) -> dict:
         structure.add_parameter_set("spec", params)
         sim = EcosSimulation(structure=structure, step_size=spec["step"])
         sim.init(parameter_set="spec")
-    out: dict = {"time": []} | {key: [] for key in spec["observe"]}
+    out: dict = {"time": []} | {key: [] for key in spec["observe"] + spec.get("observe_booleans", [])}
     for _ in range(spec["steps"]):
         sim.step()
         out["time"].append(sim.get_time())
         for key in spec["observe"]:
             out[key].append(sim.get_real(ident(key)))
+        for key in spec.get("observe_booleans", []):
+            out[key].append(bool(sim.get_bool(ident(key))))
     sim.terminate()
     return out
 

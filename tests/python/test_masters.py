@@ -15,6 +15,8 @@ import pathlib
 import shutil
 import stat
 import subprocess
+import xml.etree.ElementTree as ET
+import zipfile
 
 import numpy as np
 import pytest
@@ -275,3 +277,43 @@ def test_road_profile_gives_the_terrain_its_kind_selects(master, tmp_path):
     expected = [Y * math.sin(2 * math.pi * f * t) for t in r["time"]]
     for i in (1, 3, 5):
         assert max_abs_diff(r[f"road::y_R[{i}]"], expected) < 1e-12
+
+
+def start_values(fmu: pathlib.Path) -> dict[str, float]:
+    """The Real parameters' start values of a packaged model description."""
+    with zipfile.ZipFile(fmu) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    return {
+        v.get("name"): float(r.get("start"))
+        for v in root.iter("ScalarVariable")
+        if (r := v.find("Real")) is not None and r.get("start") is not None
+    }
+
+
+@pytest.mark.parametrize("side", [-1, 1], ids=["below", "beyond"])
+def test_strut_validity_flag_reads_back_through_the_master(master, side, tmp_path):
+    """The Boolean validity output strut.chamber_1_can_empty (VR 520) through the master: with the
+    compressible fluid (strut.fluid = 2) it is true exactly when the compression stop lies beyond
+    chamber I's static volume, A_p d_1 >= V_1 (eq. 2.18, note N4). The threshold d_1 = V_1/A_p is
+    computed here from the model description's start values, and d_1 set 1e-9 below or beyond it;
+    chamber II's flag (A_p d_2 >= V_2, d_2 at its start value) stays false. A condition of the
+    parameters: the same after every step."""
+    fmu = fmu_path("HydropneumaticStrut")
+    p = start_values(fmu)
+    d_1 = p["strut.V_1"] / p["strut.A_p"] * (1 + side * 1e-9)
+    assert p["strut.A_p"] * p["strut.d_2"] < p["strut.V_2"]  # chamber II's condition does not hold
+    flags = ["strut::strut.chamber_1_can_empty", "strut::strut.chamber_2_can_empty"]
+    r = run(
+        master,
+        {
+            "steps": 20,
+            "models": {"strut": fmu},
+            "integers": {"strut::strut.fluid": 2},
+            "reals": {"strut::strut.d_1": d_1},
+            "observe": ["strut::strut.s"],
+            "observe_booleans": flags,
+        },
+        tmp_path,
+    )
+    assert r[flags[0]] == [side > 0] * 20
+    assert r[flags[1]] == [False] * 20
