@@ -32,7 +32,7 @@ fn traction_is_force_limited_below_the_corner_speed_and_power_limited_above() {
     let corner = p.p_max / p.f_max; // 2.4 m/s
     assert_eq!(p.traction_limit(0.0), p.f_max);
     assert_eq!(p.traction_limit(0.5 * corner), p.f_max);
-    for v in [3.0, 6.94, 20.0, -6.94] {
+    for v in [3.0f64, 6.94, 20.0, -6.94] {
         // Constant power: F v = P_max.
         assert!((p.traction_limit(v) * v.abs() - p.p_max).abs() < 1e-9 * p.p_max);
     }
@@ -48,10 +48,10 @@ fn resistances_follow_their_laws() {
     assert!((p.rolling_resistance(5.0) - 0.03 * w * 0.05f64.cos()).abs() < 1e-9);
     assert!((p.rolling_resistance(-5.0) + 0.03 * w * 0.05f64.cos()).abs() < 1e-9);
     // Linear inside the band: half of it at half the band speed.
-    assert!((p.rolling_resistance(0.005) - 0.5 * p.rolling_resistance(1.0)).abs() < 1e-9);
+    assert!((p.rolling_resistance(0.005f64) - 0.5 * p.rolling_resistance(1.0)).abs() < 1e-9);
     assert!((p.grade_resistance() - w * 0.05f64.sin()).abs() < 1e-9);
-    assert!((p.aero_drag(10.0) - 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
-    assert!((p.aero_drag(-10.0) + 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
+    assert!((p.aero_drag(10.0f64) - 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
+    assert!((p.aero_drag(-10.0f64) + 0.5 * 1.2 * 3.0 * 100.0).abs() < 1e-12);
 }
 
 #[test]
@@ -99,7 +99,7 @@ fn schedule_ramps_to_the_target_and_holds_it() {
     let s = SpeedSchedule { v_0: 0.0, v_target: 6.94, a_ref: 2.0, t_start: 1.0 };
     assert_eq!(s.v_ref(0.0), 0.0);
     assert_eq!(s.v_ref(1.0), 0.0);
-    assert!((s.v_ref(2.0) - 2.0).abs() < 1e-15);
+    assert!((s.v_ref(2.0f64) - 2.0).abs() < 1e-15);
     assert_eq!(s.v_ref(10.0), 6.94);
     assert!((s.t_end() - 4.47).abs() < 1e-12);
     assert_eq!(s.next_breakpoint(0.0), Some(1.0));
@@ -107,7 +107,7 @@ fn schedule_ramps_to_the_target_and_holds_it() {
     assert_eq!(s.next_breakpoint(5.0), None);
     // Downward ramp.
     let d = SpeedSchedule { v_0: 10.0, v_target: 4.0, a_ref: 1.0, t_start: 0.0 };
-    assert!((d.v_ref(2.0) - 8.0).abs() < 1e-15);
+    assert!((d.v_ref(2.0f64) - 8.0).abs() < 1e-15);
     assert_eq!(d.v_ref(100.0), 4.0);
 }
 
@@ -185,4 +185,42 @@ fn the_step_limit_predicts_the_corner_and_the_throttle_saturation() {
     };
     let (y, dy) = ([0.0, 0.0, 0.0], [0.0, 0.0, 0.25 * 0.5]);
     assert!((crate::solver::OdeSystem::step_limit(&speed, 1.0, &y, &dy) - 4.0).abs() < 1e-12);
+}
+
+/// On dual numbers the outputs' real parts are the `f64` outputs (one formula for the value and
+/// its rate) to within a few ulps (num-dual divides by multiplying with the reciprocal; the
+/// FMU's values come from the `f64` path), over every branch: throttle input inside and beyond ±1, speeds on
+/// both sides of the corner and inside the rolling band, the schedule before, on and after its
+/// ramp, the controller saturated and not.
+#[test]
+fn dual_values_are_the_f64_values() {
+    use crate::physics::scalar::jet;
+    let p = DrivelineParams { f_r: 0.03, grade: 0.05, c_d_a: 3.0, ..bare() };
+    let schedule = SpeedSchedule { v_0: 1.0, v_target: -3.0, a_ref: 0.7, t_start: 1.0 };
+    let controller = SpeedController { k_p: 0.8, k_i: 0.2 };
+    for source in [
+        ThrottleSource::Input { t_c: 0.5, tau_c: 0.4, dtau: 0.9 },
+        ThrottleSource::Input { t_c: 0.5, tau_c: -1.3, dtau: 0.2 },
+        ThrottleSource::Speed { schedule, controller },
+    ] {
+        let sys = Longitudinal { params: p, source };
+        for i in 0..400 {
+            let t = i as f64 * 0.02;
+            let y = [0.3 * t, -8.0 + 0.041 * i as f64, 0.5 - 0.003 * i as f64];
+            let o = sys.outputs(t, &y);
+            let d = sys.outputs(jet(t, 1.0), &y.map(|x| jet(x, 0.7)));
+            for (a, b) in [
+                (o.x, d.x),
+                (o.v, d.v),
+                (o.a, d.a),
+                (o.throttle, d.throttle),
+                (o.f_tractive, d.f_tractive),
+                (o.f_resistance, d.f_resistance),
+                (o.v_ref, d.v_ref),
+            ] {
+                let same = a.to_bits() == b.re.to_bits() || (a - b.re).abs() <= 4.0 * f64::EPSILON * a.abs();
+                assert!(same, "{source:?} at t = {t}, y = {y:?}: {a} vs {}", b.re);
+            }
+        }
+    }
 }
