@@ -10,7 +10,7 @@
 //! Each FMU is probed in several configurations (fluid models, station kinds, bump stops
 //! engaged), because a dependency holds if any parameter setting makes it real.
 
-mod common;
+use crate::common;
 
 use common::*;
 use hydropneumatic::model::{Causality, ModelInfo, VarInfo, VarType};

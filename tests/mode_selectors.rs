@@ -1,7 +1,7 @@
 //! Mode selectors through the C API as libcosim and ecos set them: Integer variables, every item
 //! code accepted, a code outside the items refused with an error naming the variable.
 
-mod common;
+use crate::common;
 
 use common::*;
 use hydropneumatic::model::VarType;

@@ -7,7 +7,7 @@
 //! cases on every run. The work of each call is bounded by construction: at most 5 steps of
 //! at most 10 ms, and the work budget `solver.max_evaluations` drawn at 1–10 % of its default.
 
-mod common;
+use crate::common;
 
 use common::*;
 use hydropneumatic::model::{Causality, ModelInfo, VarInfo, VarType, Variability};

@@ -5,7 +5,7 @@
 //! after steps (a condition of the parameters is constant over the run). Every call returns
 //! fmi2OK with logging on, and the matching warning is logged exactly when the output is true.
 
-mod common;
+use crate::common;
 
 use common::*;
 use hydropneumatic::model::{ModelInfo, VarInfo, VarType};

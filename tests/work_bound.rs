@@ -3,7 +3,7 @@
 //! status with a message saying why and what to do; the bound is by construction (the work
 //! budget `solver.max_evaluations`, refusals before any work), so nothing here is timed.
 
-mod common;
+use crate::common;
 
 use common::*;
 use hydropneumatic::models::Entry;
