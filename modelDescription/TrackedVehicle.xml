@@ -433,6 +433,10 @@
       description="f: frequency of the harmonic terrain (note N19)">
       <Real unit="Hz" start="1" min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="terrain.t_ramp" valueReference="710" causality="parameter" variability="fixed"
+      description="t_ramp: rise time of the harmonic terrain's amplitude, y_R = terrain.Y w sin(2 pi terrain.f (t - t_start)) with the raised-cosine envelope w = (1 - cos(pi (t - t_start) / t_ramp)) / 2 until t_start + t_ramp, 1 after (a slow rise leaves the lightly damped wheel modes unexcited, docs/vehicle-model.md); 0: the full amplitude from the start">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
     <!-- Driver's position on the hull (ride outputs; docs/vehicle-model.md "Driver and mount kinematics") -->
     <ScalarVariable name="driver.L" valueReference="380" causality="parameter" variability="fixed"
       description="L_d: horizontal offset of the driver's seat from the hull c.g., rearward positive like station[i].L (default -1.5 m: over the front road wheel, between stations 1 and 2; the thesis gives no driver position, docs/vehicle-model.md)">

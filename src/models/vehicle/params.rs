@@ -105,7 +105,13 @@ pub(super) fn terrain_of(
     experiment: &Experiment,
 ) -> Result<Terrain, ModelError> {
     let resources = experiment.resource_dir.as_deref();
-    groups::terrain::terrain(&INFO, &TERRAIN, values, trailing_offsets(l), experiment.start_time, resources)
+    match groups::terrain::terrain(&INFO, &TERRAIN, values, trailing_offsets(l), experiment.start_time, resources)? {
+        // the vehicle's own member of the terrain: the harmonic amplitude's rise (`terrain.t_ramp`)
+        Terrain::Harmonic(h) => {
+            Ok(Terrain::Harmonic(h.with_ramp(values.reals[real::TERRAIN_T_RAMP]).map_err(|e| param_error(&e))?))
+        }
+        terrain => Ok(terrain),
+    }
 }
 
 /// An orifice-area factor must be finite and > 0 (`station[i].u_orifice`, i = `i + 1`).
@@ -122,7 +128,7 @@ pub(super) fn check_u_orifice(i: usize, u: f64) -> Result<(), ModelError> {
 
 /// The vehicle physics's symbols of its scalar parameters (thesis nomenclature) and the reals
 /// slot of the FMU variable holding each.
-const SCALARS: [(&str, usize); 30] = [
+const SCALARS: [(&str, usize); 31] = [
     ("M_h", real::HULL_M_H),
     ("J_h", real::HULL_J_H),
     ("L_cg", real::HULL_L_CG),
@@ -151,6 +157,7 @@ const SCALARS: [(&str, usize); 30] = [
     ("r_B", real::TERRAIN_R_B),
     ("x_o", real::TERRAIN_X_O),
     ("Y", real::TERRAIN_Y),
+    ("t_ramp", real::TERRAIN_T_RAMP),
     ("L_d", real::DRIVER_L),
     ("H_d", real::DRIVER_H),
 ];

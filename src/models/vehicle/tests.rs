@@ -478,7 +478,7 @@ fn physics_errors_name_the_fmu_variables_with_their_station() {
         v.integers[integer::STATION_1_KIND] = enums::station_kind::HYDROPNEUMATIC;
     };
     type Case<'a> = (&'a dyn Fn(&mut Values), &'a str);
-    let cases: [Case; 9] = [
+    let cases: [Case; 10] = [
         (&|v| v.reals[real::STATION_L[2]] = f64::NAN, "parameter station[3].L = NaN is invalid: valid range finite"),
         (&|v| v.reals[real::STATION_L_S[3]] = 1e300, "parameter station[4].L_s = 1e300 is invalid: valid range [0, "),
         (&|v| v.reals[real::STATION_L_S[1]] -= 0.5, "(parameters station[2].L, station[2].L_s, hull.H_s, arm.r_s"),
@@ -491,6 +491,13 @@ fn physics_errors_name_the_fmu_variables_with_their_station() {
                 v.reals[real::TERRAIN_F] = -1.0;
             },
             "parameter terrain.f = -1 is invalid",
+        ),
+        (
+            &|v| {
+                v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::HARMONIC;
+                v.reals[real::TERRAIN_T_RAMP] = -1.0;
+            },
+            "parameter terrain.t_ramp = -1 is invalid",
         ),
         (
             &|v| v.reals[real::ARM_ZETA] = v.reals[real::ARM_THETA_O] - std::f64::consts::FRAC_PI_2,
@@ -513,7 +520,9 @@ fn every_physics_symbol_maps_to_its_variable() {
     for name in ["M_h", "J_h", "L_cg", "H_cg", "H_s", "L_sp", "L_ID", "K_w", "K_p", "mu_s", "mu_w", "mu_ID", "R"] {
         assert!(params::variable_of(name, None).ends_with(&format!(".{name}")), "{name}");
     }
-    for name in ["r_s", "theta_o", "lambda", "zeta", "K_t", "K_t_stop", "theta_b", "v_break", "r_B", "x_o", "Y", "f"] {
+    for name in
+        ["r_s", "theta_o", "lambda", "zeta", "K_t", "K_t_stop", "theta_b", "v_break", "r_B", "x_o", "Y", "f", "t_ramp"]
+    {
         assert!(params::variable_of(name, None).ends_with(&format!(".{name}")), "{name}");
     }
     for name in ["C_bleed_compression", "C_bleed_extension", "C_blowoff_compression", "C_blowoff_extension"] {
@@ -608,6 +617,33 @@ fn driver_longitudinal_acceleration_adds_the_forward_acceleration() {
         let az = r[real::A_H] - v.reals[real::DRIVER_L] * r[real::ALPHA_H];
         assert!((r[real::DRIVER_A_Z] - az).abs() <= 1e-12 * az.abs().max(1.0));
     }
+}
+
+/// `terrain.t_ramp`: the elevation under every wheel is Y (1 − cos(π t / t_ramp)) / 2 sin(2π f t)
+/// while the amplitude rises and Y sin(2π f t) after it (closed form), and the motion after the
+/// rise is smaller than that of the harmonic started at full amplitude (the wheel modes less excited).
+#[test]
+fn harmonic_terrain_rises_over_t_ramp() {
+    use std::f64::consts::PI;
+    let mut v = values();
+    v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::HARMONIC;
+    let (f, y, t_ramp) = (11.0, 0.025, 1.0);
+    v.reals[real::TERRAIN_F] = f;
+    v.reals[real::TERRAIN_Y] = y;
+    let h = 1e-3;
+    let abrupt = record(&v, h, 1_500, 0.0);
+    v.reals[real::TERRAIN_T_RAMP] = t_ramp;
+    let ramped = record(&v, h, 1_500, 0.0);
+    for (k, r) in ramped.iter().enumerate() {
+        let t = k as f64 * h;
+        let e = if t < t_ramp { 0.5 * (1.0 - (PI * t / t_ramp).cos()) } else { 1.0 };
+        let want = y * e * (2.0 * PI * f * t).sin();
+        for slot in real::WHEEL_Y_R {
+            assert!((r[slot] - want).abs() < 1e-15, "t = {t}: {} vs {want}", r[slot]);
+        }
+    }
+    let swing = |rec: &[Vec<f64>]| rec[..200].iter().map(|r| r[real::WHEEL_3_Y].abs()).fold(0.0, f64::max);
+    assert!(swing(&ramped) < 0.2 * swing(&abrupt), "{} vs {}", swing(&ramped), swing(&abrupt));
 }
 
 /// Harmonic terrain (in phase at every wheel, 2 Hz, 10 mm): after the transient the hull

@@ -5,7 +5,8 @@
 //!   y_Ri = sqrt(r_B² − x_i²) for |x_i| < r_B (N18). The profile has infinite slope at its
 //!   edges: [`Bump::event_distances`] gives the distances at which a wheel enters, crosses the
 //!   centre of, and leaves the bump, so that the integrator stops there.
-//! - `Harmonic`: y_Ri = Y sin(2π f (t − t_0)), in phase at all wheels (N19), from rest at t_0.
+//! - `Harmonic`: y_Ri = Y w(t − t_0) sin(2π f (t − t_0)), in phase at all wheels (N19), from rest
+//!   at t_0; the envelope w is 1, or a raised cosine rising from 0 to 1 over t_ramp.
 //! - `Input`: the elevations are supplied from outside (a terrain model).
 //! - `Path`: a road profile y(s) of the distance along the path ([`crate::physics::road`]: an
 //!   ISO 8608 random profile or a measured table); wheel i at s_i = s_o + X(t) − (L_i − L_1)
@@ -180,6 +181,9 @@ pub struct Harmonic {
     pub f: f64,
     /// Time at which the excitation starts from zero (s).
     pub t_0: f64,
+    /// Duration t_ramp (s) of the raised-cosine amplitude envelope
+    /// w(τ) = (1 − cos(π τ / t_ramp)) / 2 for 0 ≤ τ = t − t_0 < t_ramp, 1 after; 0: no envelope.
+    pub t_ramp: f64,
 }
 
 impl Harmonic {
@@ -190,19 +194,48 @@ impl Harmonic {
         if !(f.is_finite() && f >= 0.0) {
             return Err(ParamError::range("f", f, ">= 0 Hz"));
         }
-        Ok(Harmonic { y, f, t_0 })
+        Ok(Harmonic { y, f, t_0, t_ramp: 0.0 })
+    }
+
+    /// The same terrain with its amplitude rising over `t_ramp` (s, finite, >= 0; 0: at once).
+    pub fn with_ramp(self, t_ramp: f64) -> Result<Self, ParamError> {
+        if !(t_ramp.is_finite() && t_ramp >= 0.0) {
+            return Err(ParamError::range("t_ramp", t_ramp, "finite, >= 0 s"));
+        }
+        Ok(Harmonic { t_ramp, ..self })
+    }
+
+    /// The envelope w and its rate dw/dt at time `t`, while it rises (`None` once it is 1).
+    #[inline]
+    fn envelope(&self, t: f64) -> Option<(f64, f64)> {
+        let tau = t - self.t_0;
+        if self.t_ramp <= 0.0 || tau >= self.t_ramp {
+            return None;
+        }
+        let a = std::f64::consts::PI / self.t_ramp;
+        let x = a * tau.max(0.0);
+        Some((0.5 * (1.0 - x.cos()), 0.5 * a * x.sin()))
     }
 
     /// Elevation (the same under every wheel) at time `t` (s).
     #[inline]
     pub fn elevation(&self, t: f64) -> f64 {
-        self.y * (2.0 * std::f64::consts::PI * self.f * (t - self.t_0)).sin()
+        let y = self.y * (2.0 * std::f64::consts::PI * self.f * (t - self.t_0)).sin();
+        match self.envelope(t) {
+            Some((w, _)) => w * y,
+            None => y,
+        }
     }
 
-    /// Rate of the elevation at time `t`: 2π f Y cos(2π f (t − t_0)).
+    /// Rate of the elevation at time `t`: 2π f Y cos(2π f (t − t_0)), times w, plus w' Y sin(…)
+    /// while the envelope rises.
     pub fn elevation_rate(&self, t: f64) -> f64 {
         let w = 2.0 * std::f64::consts::PI * self.f;
-        w * self.y * (w * (t - self.t_0)).cos()
+        let rate = w * self.y * (w * (t - self.t_0)).cos();
+        match self.envelope(t) {
+            Some((e, de)) => e * rate + de * self.y * (w * (t - self.t_0)).sin(),
+            None => rate,
+        }
     }
 }
 
@@ -417,6 +450,45 @@ mod tests {
         let t = dr.crossing_times(1.0, &[0.1875]);
         assert_eq!(t.len(), 2, "{t:?}");
         assert!((t[0] - 0.25).abs() < 1e-14 && (t[1] - 0.75).abs() < 1e-14, "{t:?}");
+    }
+
+    #[test]
+    fn harmonic_ramp_is_the_raised_cosine_envelope() {
+        let (y, f, t_0, t_r) = (0.05, 3.0, 0.5, 2.0);
+        let h = Harmonic::new(y, f, t_0).unwrap().with_ramp(t_r).unwrap();
+        let w = 2.0 * std::f64::consts::PI * f;
+        for k in 0..=400 {
+            let tau = 3.0 * k as f64 / 400.0;
+            // closed form: Y (1 - cos(pi tau / t_r)) / 2 sin(w tau) while tau < t_r, then Y sin(w tau)
+            let (e, de) = if tau < t_r {
+                let x = std::f64::consts::PI * tau / t_r;
+                ((1.0 - x.cos()) / 2.0, std::f64::consts::PI / (2.0 * t_r) * x.sin())
+            } else {
+                (1.0, 0.0)
+            };
+            let want = y * e * (w * tau).sin();
+            let want_rate = y * (de * (w * tau).sin() + e * w * (w * tau).cos());
+            assert!((h.elevation(t_0 + tau) - want).abs() < 1e-15, "tau = {tau}");
+            assert!((h.elevation_rate(t_0 + tau) - want_rate).abs() < 1e-13, "tau = {tau}");
+        }
+        // the rate is the derivative of the elevation (central difference), across the ramp's end too
+        for tau in [0.3, 1.0, 1.999, 2.0, 2.4] {
+            let d = 1e-6;
+            let fd = (h.elevation(t_0 + tau + d) - h.elevation(t_0 + tau - d)) / (2.0 * d);
+            assert!((fd - h.elevation_rate(t_0 + tau)).abs() < 1e-7, "tau = {tau}: {fd}");
+        }
+        // continuous at the ramp's end, and the same as the terrain without a ramp after it
+        let plain = Harmonic::new(y, f, t_0).unwrap();
+        assert!((h.elevation(t_0 + t_r - 1e-12) - plain.elevation(t_0 + t_r)).abs() < 1e-11);
+        assert_eq!(h.elevation(t_0 + 2.7), plain.elevation(t_0 + 2.7));
+        assert_eq!(h.elevation_rate(t_0 + 2.7), plain.elevation_rate(t_0 + 2.7));
+        // t_ramp = 0 is the terrain without a ramp, bit for bit
+        let zero = plain.with_ramp(0.0).unwrap();
+        for t in [0.5, 0.51, 0.7, 1.3] {
+            assert_eq!(zero.elevation(t).to_bits(), plain.elevation(t).to_bits());
+            assert_eq!(zero.elevation_rate(t).to_bits(), plain.elevation_rate(t).to_bits());
+        }
+        assert!(plain.with_ramp(-1.0).is_err() && plain.with_ramp(f64::NAN).is_err());
     }
 
     #[test]
