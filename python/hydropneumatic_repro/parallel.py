@@ -58,7 +58,7 @@ from . import fmu as _fmu
 if TYPE_CHECKING:
     from distributed import Client
 
-CACHE_VERSION = 3
+CACHE_VERSION = 4
 """Bump when a runner's output format or metric definition changes."""
 
 SCHEDULER_ENV = "HYDROPNEUMATIC_SCHEDULER"

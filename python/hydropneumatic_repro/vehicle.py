@@ -207,8 +207,10 @@ def harmonic_task(
     """Steady state under in-phase harmonic terrain y_R = Y w(t) sin(2 pi f t) at all wheels.
 
     The amplitude envelope w rises from 0 to 1 as a raised cosine over ``ramp_time`` (at least
-    three periods), fed through the ``y_R[i]`` inputs with their time derivatives (the FMU
-    interpolates inputs linearly within a step). Starting the full harmonic from rest would ring
+    three periods, rounded up to whole periods): the FMU's own harmonic terrain
+    (``terrain.kind = harmonic`` with ``terrain.Y``, ``terrain.f`` and the rise ``terrain.t_ramp``),
+    exact between the communication points; the loop only steps and reads the outputs, ``samples_per_period``
+    points per period (they give the half peak-to-peak). Starting the full harmonic from rest would ring
     the almost undamped wheel modes of stations 2-4 (N19) for tens of seconds; the slow envelope
     leaves them nearly unexcited. After the ramp, periods are run until every transmissibility
     changes by less than ``tol`` (relative) over ``settle_periods`` consecutive periods, or until
@@ -220,8 +222,6 @@ def harmonic_task(
     with the window's position (measured with runs ending at 150, 200 and 250 s), hence the
     comparison margin qualifiers.APERIODIC_MARGIN.
     """
-    inst = _fmu.instance(fmu_path)
-    inst.start({**params, "terrain.kind": "input"})
     T = 1.0 / f
     n = samples_per_period
     h = T / n
@@ -229,18 +229,9 @@ def harmonic_task(
     t_ramp = max(ramp_time, 3 * T)
     n_ramp = int(math.ceil(t_ramp / T))
     t_ramp = n_ramp * T
-    writer = inst.driver([f"y_R[{i}]" for i in WHEELS])
+    inst = _fmu.instance(fmu_path)
+    inst.start({**params, "terrain.kind": "harmonic", "terrain.Y": Y, "terrain.f": f, "terrain.t_ramp": t_ramp})
     rec = inst.recorder(HARMONIC_OUTPUTS)
-
-    def terrain(t: float) -> tuple[float, float]:
-        if t < t_ramp:
-            e = 0.5 * (1 - math.cos(math.pi * t / t_ramp))
-            de = 0.5 * math.pi / t_ramp * math.sin(math.pi * t / t_ramp)
-        else:
-            e, de = 1.0, 0.0
-        y = Y * e * math.sin(w * t)
-        dy = Y * (de * math.sin(w * t) + e * w * math.cos(w * t))
-        return y, dy
 
     max_periods = max(n_ramp + settle_periods + 1, int(math.ceil(max_time / T)))
     block = np.empty((n + 1, len(HARMONIC_OUTPUTS)))
@@ -256,10 +247,7 @@ def harmonic_task(
     for p in range(max_periods):
         base = p * n
         for k in range(n):
-            t = (base + k) * h
-            y, dy = terrain(t)
-            writer.set_all(y, dy)
-            inst.step(t, h)
+            inst.step((base + k) * h, h)
             block[k + 1] = rec.read()
         if p >= n_ramp:
             tt = (base + np.arange(n + 1)) * h

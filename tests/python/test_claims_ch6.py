@@ -99,15 +99,16 @@ def test_C6_1_hull_bounce_transmissibility_lower_in_1_2_Hz_except_small_amplitud
 def test_C6_2_bounce_acceleration_resonant_peak_lower_except_small_amplitude_equilibrium_not_slightly_larger_above(
     ch6,
 ):
-    """C6.2 "considerably lower resonant peak" reproduced with the thesis_A5 sizing (-27 %, -73 %)
-    and with the equilibrium sizing at 0.05 m (8.70 at 2.3 Hz vs 11.03 at 2.1 Hz, -21 %, aperiodic
-    envelopes on the stops); departs from C6.2 with the equilibrium sizing at 0.025 m (-3 %).
+    """C6.2 "considerably lower resonant peak" reproduced with the thesis_A5 sizing (-26 %, -71 %);
+    departs from C6.2 with the equilibrium sizing at 0.025 m (-3 %) and at 0.05 m (9.27 at 2.4 Hz
+    vs 10.16 at 2.1 Hz, -9 %: aperiodic envelopes on the stops, within their 10 % uncertainty of
+    the 10 % that "considerably" needs; -21 % while the sweeps fed the terrain through the inputs).
     "Slightly larger in 2.5-10 Hz" departs from C6.2 in every reading, at the periodic points alone
     too: at 0.025 m the HP vehicle is lower at half the points (down to -20 % / -31 %), at 0.05 m up
     to +44 % / +39 % larger."""
     v = C6.freq_readings(ch6["sweeps"], C6.C6_2)
     thesis(v[0], "NN")
-    thesis(v[1], "YN")
+    thesis(v[1], "NN")
     thesis(v[2], "YN")
     thesis(v[3], "YN")
     # Physics of the departures: far below the hull resonances the hull follows the in-phase terrain
@@ -117,14 +118,14 @@ def test_C6_2_bounce_acceleration_resonant_peak_lower_except_small_amplitude_equ
 
 def test_C6_3_peak_pitch_transmissibility_0_3_to_1_4_rad_per_m_not_0_2_and_1_9(ch6):
     """Departs from C6.3: the in-phase excitation of N19 excites pitch only through the vehicle's
-    fore-aft asymmetry. Conventional peaks 0.337 rad/m (Y = 0.025 m) and 1.45 rad/m (0.05 m: an
+    fore-aft asymmetry. Conventional peaks 0.336 rad/m (Y = 0.025 m) and 1.54 rad/m (0.05 m: an
     aperiodic envelope on the stops, within 25 % of the thesis's 1.9, so "reproduced" there,
-    marginally); HP 0.293 / 1.40 (equilibrium) and 0.589 / 0.346 (thesis_A5), never near 0.2.
-    The HP peak is lower than the conventional one in two readings (reproduced there, -13 % and
-    -76 %); HP is lower at higher frequency at only 35-58 % of the periodic points from 2.5 Hz."""
+    marginally); HP 0.293 / 1.33 (equilibrium) and 0.589 / 0.346 (thesis_A5), never near 0.2.
+    The HP peak is lower than the conventional one in three readings (reproduced there, -13 %,
+    -14 % and -78 %); HP is lower at higher frequency at only 32-67 % of the periodic points from 2.5 Hz."""
     v = C6.freq_readings(ch6["sweeps"], C6.C6_3)
     thesis(v[0], "NNYN")
-    thesis(v[1], "NYNN")
+    thesis(v[1], "NYYN")
     thesis(v[2], "NNNN")
     thesis(v[3], "NYYN")
     # Physics of the departures: in-phase terrain excites pitch only through the vehicle's fore-aft
