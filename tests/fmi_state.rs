@@ -75,8 +75,13 @@ fn serialized_state_restores_in_another_process() {
         std::fs::write(dir.join(format!("{k}.time")), format!("{t:?}")).unwrap();
         expected.push(run(&f, t, 200, H).1);
     }
+    // the child test's name as the harness knows it: its module path without the crate's name
+    let child = match module_path!().split_once("::") {
+        Some((_, module)) => format!("{module}::child_restores_a_state_from_the_parent"),
+        None => "child_restores_a_state_from_the_parent".to_string(),
+    };
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--ignored", "--exact", "child_restores_a_state_from_the_parent", "--test-threads", "1"])
+        .args(["--ignored", "--exact", &child, "--test-threads", "1"])
         .env(CHILD_ENV, &dir)
         .output()
         .unwrap();

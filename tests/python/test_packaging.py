@@ -225,6 +225,7 @@ INTERFACE["TrackedVehicle"] = [
     "terrain.x_o",
     "terrain.Y",
     "terrain.f",
+    "terrain.t_ramp",
     "terrain.iso_class",
     "terrain.Gd_n0",
     "terrain.w",
