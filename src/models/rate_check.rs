@@ -30,7 +30,9 @@ impl Sampled {
     }
 }
 
-/// Runs `M` from `values` (start time 0) in steps of at most `h` to t_m − 2δ, then four steps of
+/// Runs `M` from `values` (start time 0, relative tolerance `rtol`: tight where the outputs
+/// between steps come from an integrator's continuous extension, whose slope differs from the
+/// state's rate by about the tolerance) in steps of at most `h` to t_m − 2δ, then four steps of
 /// δ; `inputs(t, values, ders)` sets the inputs and their derivatives at each communication
 /// point t, after the step that reaches it and before the outputs there are read (as a master
 /// does). Returns every real output sampled at t_m + kδ with its derivative at t_m.
@@ -40,11 +42,12 @@ pub fn along_trajectory<M: Model>(
     t_m: f64,
     h: f64,
     delta: f64,
+    rtol: f64,
 ) -> Vec<Sampled> {
     let info = M::info();
     let outputs: Vec<_> =
         info.variables.iter().filter(|v| v.ty == VarType::Real && v.causality == Causality::Output).collect();
-    let experiment = Experiment { start_time: 0.0, tolerance: 1e-6, stop_time: None, resource_dir: None };
+    let experiment = Experiment { start_time: 0.0, tolerance: rtol, stop_time: None, resource_dir: None };
     let mut v = values.clone();
     let mut ders = vec![0.0; v.reals.len()];
     inputs(0.0, &mut v, &mut ders);

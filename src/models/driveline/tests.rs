@@ -115,7 +115,7 @@ fn output_derivatives_match_differences_along_the_trajectory() {
             v.reals[real::THROTTLE_COMMAND] = tau_0 + 0.2 * t;
             d[real::THROTTLE_COMMAND] = 0.2;
         };
-        let s = along_trajectory::<Driveline>(&v, &input, 1.0, 0.01, delta);
+        let s = along_trajectory::<Driveline>(&v, &input, 1.0, 0.01, delta, 1e-6);
         worst = worst.max(assert_all(case, &s, delta, 1e-3));
         // Closed forms: dτ/dt = 0.2 inside the band, 0 saturated; F_t = τ P_max / v above the
         // corner, so dF_t/dt = P_max (τ' v − τ a) / v².
@@ -128,7 +128,7 @@ fn output_derivatives_match_differences_along_the_trajectory() {
     for (t_m, case) in
         [(2.0, "speed control, ramp, force-limited"), (5.0, "speed control, ramp"), (9.0, "speed control, settling")]
     {
-        let s = along_trajectory::<Driveline>(&design(SPEED_CONTROL), &|_, _, _| {}, t_m, 0.01, delta);
+        let s = along_trajectory::<Driveline>(&design(SPEED_CONTROL), &|_, _, _| {}, t_m, 0.01, delta, 1e-6);
         worst = worst.max(assert_all(case, &s, delta, 1e-3));
         assert_eq!(get(&s, "v_ref").exact, if t_m < 6.94 { 1.0 } else { 0.0 }, "{case}");
     }

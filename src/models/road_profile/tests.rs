@@ -184,7 +184,7 @@ fn output_derivatives_match_differences_along_the_trajectory() {
         v.integers[integer::TERRAIN_INTERPOLATION] = interpolation;
         v.strings[gen::string::TERRAIN_FILE] = file.to_string_lossy().into_owned();
         v.integers[integer::X_SOURCE] = source;
-        let s = along_trajectory::<RoadProfile>(&v, input, t_m, 0.01, delta);
+        let s = along_trajectory::<RoadProfile>(&v, input, t_m, 0.01, delta, 1e-6);
         worst = worst.max(assert_all(case, &s, delta, 1e-3));
         if kind == bump {
             // d/dt of the slope x_1/y on the bump: −r_B² v / y³ (v = 2.95 m/s).

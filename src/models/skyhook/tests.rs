@@ -111,7 +111,7 @@ fn output_derivatives_match_differences_along_the_trajectory() {
             v.integers[gen::integer::MODE] = law;
             v.integers[gen::integer::VARIANT] = variant;
             let case = format!("{law_name} {variant_name}");
-            let s = along_trajectory::<Skyhook>(&v, &input, t_m, 0.05, delta);
+            let s = along_trajectory::<Skyhook>(&v, &input, t_m, 0.05, delta, 1e-6);
             worst = worst.max(assert_all(&case, &s, delta, 1.0));
             if law == control_law::SKYHOOK {
                 // Station 1 requests F = c_sky |v_s| (v_s < 0): dF/dt = −c_sky v_s'.

@@ -1,5 +1,5 @@
 use super::*;
-use crate::model::{Causality, Experiment, InputSignal, LogCategory, Severity, Values, VarType};
+use crate::model::{Experiment, InputSignal, LogCategory, Severity, Values};
 
 /// A logger that keeps what it gets.
 #[derive(Default)]
@@ -253,58 +253,28 @@ fn unknown_input_extrapolation_code_is_refused_by_name() {
     assert!(e.to_string().contains("input_extrapolation = 0") && e.to_string().contains("kinematic"), "{e}");
 }
 
-/// Every real output's derivative against a central difference of the output along a simulated
-/// trajectory (s = 0.03 sin 6t, its rate and acceleration as inputs with their derivatives, two
-/// steps of `eps` either side of t = 0.31 s, outside the friction band and the stops).
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]): s a cubic in t, its rate and acceleration as
+/// inputs with their derivatives, outside the friction band and the stops at t = 0.31 s. (A
+/// cubic: its jerk is constant, and the model takes ȧ from the derivatives of the last step.)
 fn output_derivatives_match_the_trajectory(fluid: i32) {
+    use crate::models::rate_check::{along_trajectory, assert_all};
     use gen::real as r;
     let mut v = values();
     v.integers[gen::integer::STRUT_FLUID] = fluid;
     v.reals[r::STRUT_F_CF] = 20.0; // the floating piston's friction enters the rates too
-    let tight = Experiment { tolerance: 1e-12, ..experiment() };
-    let mut m = Strut::initialize(&v, &tight, &mut Capture::default()).unwrap();
-    let w = 6.0;
-    let motion = |t: f64| {
-        let (s, c) = (w * t).sin_cos();
-        ([0.03 * s, 0.03 * w * c, -0.03 * w * w * s], [0.03 * w * c, -0.03 * w * w * s, -0.03 * w * w * w * c])
+    let inputs = |t: f64, v: &mut Values, d: &mut [f64]| {
+        let u = [0.02 + 0.1 * t - 0.2 * t * t + 0.3 * t.powi(3), 0.1 - 0.4 * t + 0.9 * t * t, -0.4 + 1.8 * t];
+        let du = [u[1], u[2], 1.8];
+        for (k, slot) in [r::S, r::V, r::A].into_iter().enumerate() {
+            (v.reals[slot], d[slot]) = (u[k], du[k]);
+        }
     };
-    let (t_1, eps) = (0.31f64, 1e-6);
-    let mut t = 0.0;
-    while t < t_1 - eps - 1e-12 {
-        // Fine steps at the end: the inputs' linear extrapolation then jumps by nanometres at
-        // each point, and the compressible strut's fast pressure mode (µs) is not set ringing.
-        let h = (t_1 - eps - t).min(if t < t_1 - 0.02 { 0.01 } else { 1e-4 });
-        let (u, du) = motion(t);
-        step(&mut m, &mut v, t, h, u, du, &mut Capture::default()).unwrap();
-        t += h;
-    }
-    let outputs: Vec<_> =
-        gen::INFO.variables.iter().filter(|x| x.causality == Causality::Output && x.ty == VarType::Real).collect();
-    let read = |v: &Values| outputs.iter().map(|x| v.reals[x.slot]).collect::<Vec<_>>();
-    // The outputs at t_1 − eps with the inputs set exactly there (the steps above extrapolated them).
-    let (u, du) = motion(t);
-    for (k, slot) in [r::S, r::V, r::A].into_iter().enumerate() {
-        v.reals[slot] = u[k];
-    }
-    m.outputs(&mut v);
-    let before = read(&v);
-    step(&mut m, &mut v, t, eps, u, du, &mut Capture::default()).unwrap();
-    // At t_1: the inputs as the host sets them, with their derivatives.
-    let (u, du) = motion(t_1);
-    for (k, slot) in [r::S, r::V, r::A].into_iter().enumerate() {
-        v.reals[slot] = u[k];
-    }
-    m.held.der = du;
-    let exact: Vec<f64> = outputs.iter().map(|x| m.output_derivative(x, &v).unwrap()).collect();
-    step(&mut m, &mut v, t_1, eps, u, du, &mut Capture::default()).unwrap();
-    let after = read(&v);
-    for (i, x) in outputs.iter().enumerate() {
-        let fd = (after[i] - before[i]) / (2.0 * eps);
-        let scale = exact[i].abs().max(1e-6 * before[i].abs() / eps);
-        assert!((exact[i] - fd).abs() <= 2e-5 * scale, "{}: exact {} against difference {fd}", x.name, exact[i]);
-    }
-    // The lead FMU outputs move: a check that cannot pass on zeros.
-    assert!(exact.iter().filter(|d| d.abs() > 1.0).count() >= 5, "{exact:?}");
+    let delta = 1e-5;
+    let samples = along_trajectory::<Strut>(&v, &inputs, 0.31, 1e-3, delta, 1e-12);
+    assert_all(&format!("fluid {fluid}"), &samples, delta, 1e-6);
+    // The FMU's outputs move: a check that cannot pass on zeros.
+    assert!(samples.iter().filter(|x| x.exact.abs() > 1.0).count() >= 5);
 }
 
 #[test]
