@@ -163,6 +163,9 @@ fn venv_to(log: Option<&Path>) -> Result<PathBuf> {
             "--disable-pip-version-check",
             "--progress-bar",
             if log.is_some() { "off" } else { "on" },
+            // No bytecode for all of numpy, scipy, pandas, matplotlib, dask… at install (18 of the
+            // 30 CPU-seconds of the install): Python compiles, once, just the modules imported.
+            "--no-compile",
             "-r",
             REQUIREMENTS,
         ]),
