@@ -192,13 +192,26 @@ def client(n_jobs: int | None = None, scheduler: str | None = None) -> Client:
         # worker-saturation inf: every task is assigned to a worker at submission, so a worker
         # starts its next run without waiting for a scheduler round trip (Dask's default
         # queuing hands out one task at a time, which costs tens of ms per task on busy cores).
-        with dask.config.set({"distributed.scheduler.worker-saturation": "inf"}):
+        # The periodic housekeeping of an idle cluster (each process's 20 ms event-loop tick,
+        # the workers' 10 ms stack sampling for the dashboard's profile page, the 0.5 s system
+        # monitor) cost 17 % of a core between sweeps; at 1 s ticks, no sampling and a 5 s
+        # monitor it is 4 %. The workers get it as their own configuration too (``config``, in
+        # dask.config.set's dotted keys, which each worker process applies on start):
+        # a restarted worker is a new one, made from the cluster's specification, after this
+        # block has ended.
+        quiet = {
+            "distributed.admin.tick.interval": "1s",
+            "distributed.worker.profile.enabled": False,
+            "distributed.admin.system-monitor.interval": "5s",
+        }
+        with dask.config.set({**quiet, "distributed.scheduler.worker-saturation": "inf"}):
             cluster = LocalCluster(
                 n_workers=n,
                 threads_per_worker=1,
                 processes=True,
                 dashboard_address=":0",
                 silence_logs=logging.ERROR,
+                config=quiet,
             )
         _LOCAL = (cluster, Client(cluster, set_as_default=False), n)
     return _LOCAL[1]

@@ -68,6 +68,30 @@ def test_local_cluster_of_two_workers_equals_the_serial_loop(serial):
     assert identical(got, expected)
 
 
+def test_the_local_cluster_keeps_its_housekeeping_slow_in_every_process():
+    """The LocalCluster's idle settings (parallel.client) are in force in the scheduler and in
+    every worker process, including those the nanny restarts: a 1 s event-loop tick, a 5 s
+    system monitor (Dask's defaults: 20 ms and 500 ms) and no stack sampling."""
+    c = parallel.client(2)
+
+    def periods(dask_scheduler=None, dask_worker=None) -> dict:
+        server = dask_scheduler or dask_worker
+        return {k: pc.callback_time for k, pc in server.periodic_callbacks.items()}
+
+    def check(p: dict) -> None:
+        assert p["tick"] == 1000 and p["monitor"] == 5000, p
+        assert not any(k.startswith("profile") for k in p), p
+
+    check(c.run_on_scheduler(lambda dask_scheduler: periods(dask_scheduler=dask_scheduler)))
+    for restarted in (False, True):
+        if restarted:
+            c.restart()
+        workers = c.run(lambda dask_worker: periods(dask_worker=dask_worker))
+        assert len(workers) == 2
+        for p in workers.values():
+            check(p)
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

@@ -2,8 +2,9 @@
 //! thesis equations it implements) followed by tables generated from the model's interface, so
 //! the variable list can never drift from the modelDescription.
 
+use crate::models::Model;
 use crate::Result;
-use hydropneumatic::model::{Causality, ModelInfo, VarInfo, VarType, Variability};
+use hydropneumatic_modeldesc::{Causality, VarType, Variability, Variable};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 use std::collections::HashMap;
@@ -16,7 +17,7 @@ struct EnumDoc {
     items: Vec<(String, i64, String)>,
 }
 
-/// What the table needs beyond `ModelInfo`, read from the final modelDescription.xml.
+/// What the tables take from the final modelDescription.xml (as packaged) rather than the interface.
 #[derive(Default)]
 struct Extras {
     model_description: String,
@@ -123,46 +124,48 @@ fn variability(v: Variability) -> &'static str {
 }
 
 /// Start value as the XML states it; enumerations also name their item.
-fn start(info: &ModelInfo, v: &VarInfo, x: &Extras) -> String {
+fn start(v: &Variable, x: &Extras) -> String {
     let has_start = !matches!(v.causality, Causality::Output | Causality::CalculatedParameter | Causality::Independent);
     if !has_start {
         return String::new();
     }
+    // The number the library starts from (0 where the XML gives none).
+    let value = v.start.as_ref().map_or(0.0, |s| s.value);
     match v.ty {
-        VarType::Real => format!("{}", v.start),
-        VarType::Boolean => (if v.start != 0.0 { "true" } else { "false" }).into(),
+        VarType::Real => format!("{}", value),
+        VarType::Boolean => (if value != 0.0 { "true" } else { "false" }).into(),
         VarType::Integer | VarType::Enumeration => {
             let item = x
                 .declared_type
-                .get(v.name)
+                .get(&v.name)
                 .and_then(|t| x.enums.iter().find(|e| &e.name == t))
-                .and_then(|e| e.items.iter().find(|(_, val, _)| *val == v.start as i64))
+                .and_then(|e| e.items.iter().find(|(_, val, _)| *val == value as i64))
                 .map(|(name, _, _)| format!(" ({name})"))
                 .unwrap_or_default();
-            format!("{}{item}", v.start as i64)
+            format!("{}{item}", value as i64)
         }
-        VarType::String => format!("{:?}", info.string_starts.get(v.slot).copied().unwrap_or("")),
+        VarType::String => format!("{:?}", v.start.as_ref().map_or("", |s| s.text.as_str())),
     }
 }
 
-fn type_name(v: &VarInfo, x: &Extras) -> String {
+fn type_name(v: &Variable, x: &Extras) -> String {
     match v.ty {
         VarType::Real => "Real".into(),
-        VarType::Integer => match x.declared_type.get(v.name) {
+        VarType::Integer => match x.declared_type.get(&v.name) {
             Some(t) => format!("Integer (codes of {t})"),
             None => "Integer".into(),
         },
         VarType::Boolean => "Boolean".into(),
-        VarType::Enumeration => x.declared_type.get(v.name).cloned().unwrap_or_else(|| "Enumeration".into()),
+        VarType::Enumeration => x.declared_type.get(&v.name).cloned().unwrap_or_else(|| "Enumeration".into()),
         VarType::String => "String".into(),
     }
 }
 
 /// The whole page.
-pub fn index_html(info: &ModelInfo, model_description: &str, fragment: &str) -> Result<String> {
+pub fn index_html(m: &Model, model_description: &str, fragment: &str) -> Result<String> {
     let x = extras(model_description)?;
     let mut h = String::new();
-    let id = esc(info.identifier);
+    let id = esc(m.identifier());
     let _ = write!(
         h,
         r#"<!DOCTYPE html>
@@ -185,7 +188,7 @@ code, .name {{ font-family: monospace; }}
 <p>FMI 2.0 co-simulation. GUID <code>{}</code>.</p>
 "#,
         esc(&x.model_description),
-        esc(info.guid)
+        esc(&m.guid)
     );
     h.push_str(fragment.trim());
     h.push('\n');
@@ -196,13 +199,13 @@ code, .name {{ font-family: monospace; }}
         ("Outputs", &[Causality::Output][..]),
         ("Other variables", &[Causality::Local, Causality::Independent][..]),
     ] {
-        let vars: Vec<&VarInfo> = info.variables.iter().filter(|v| wanted.contains(&v.causality)).collect();
+        let vars: Vec<&Variable> = m.variables().into_iter().filter(|v| wanted.contains(&v.causality)).collect();
         if vars.is_empty() {
             continue;
         }
         let _ = writeln!(h, "<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>");
         for v in vars {
-            let unit = match (v.unit, x.display_unit.get(v.name)) {
+            let unit = match (v.unit.as_deref().unwrap_or(""), x.display_unit.get(&v.name)) {
                 ("", _) => String::new(),
                 (u, Some(d)) => format!("{} (shown in {})", esc(u), esc(d)),
                 (u, None) => esc(u),
@@ -218,15 +221,15 @@ code, .name {{ font-family: monospace; }}
             let _ = writeln!(
                 h,
                 "<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-                esc(v.name),
+                esc(&v.name),
                 v.vr,
                 esc(&type_name(v, &x)),
                 causality(v.causality),
                 variability(v.variability),
                 unit,
-                esc(&start(info, v, &x)),
+                esc(&start(v, &x)),
                 range,
-                esc(v.description)
+                esc(&v.description)
             );
         }
         h.push_str("</table>\n");
@@ -261,7 +264,12 @@ code, .name {{ font-family: monospace; }}
     let _ = writeln!(
         h,
         "<li>log categories: {}</li>\n</ul>\n</body>\n</html>",
-        info.log_categories.iter().map(|c| format!("<code>{}</code>", esc(c))).collect::<Vec<_>>().join(", ")
+        m.interface
+            .log_categories
+            .iter()
+            .map(|(c, _)| format!("<code>{}</code>", esc(c)))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     Ok(h)
 }

@@ -7,6 +7,7 @@
 
 mod dist;
 mod doc;
+mod models;
 mod reproduce;
 mod snapshots;
 mod ssp;

@@ -6,9 +6,9 @@
 //! connectors (with their FMI types) come from the FMUs' generated interface, so a name that does
 //! not exist in an FMU fails `dist` instead of an engine.
 
+use crate::models::{self, Model};
 use crate::{dist::write_zip, root, step, Result};
-use hydropneumatic::model::{Causality, ModelInfo, VarType};
-use hydropneumatic::models::MODELS;
+use hydropneumatic_modeldesc::{Causality, VarType};
 use std::fmt::Write;
 use std::fs;
 use std::path::PathBuf;
@@ -146,8 +146,8 @@ static HYDROPNEUMATIC_LARGE_BUMP: &[(&str, Value)] = &[
     ("terrain.r_B", Value::Real(0.3048)),
 ];
 
-fn model(id: &str) -> Result<&'static ModelInfo> {
-    MODELS.iter().find(|e| e.info.identifier == id).map(|e| e.info).ok_or_else(|| format!("no FMU named {id}"))
+fn model(id: &str) -> Result<&'static Model> {
+    models::find(id)
 }
 
 /// XML attribute text.
@@ -170,7 +170,7 @@ fn type_element(ty: VarType) -> &'static str {
 fn endpoint<'a>(sys: &System, key: &'a str) -> Result<(&'a str, &'a str)> {
     let (c, v) = key.split_once('.').ok_or_else(|| format!("{}: connection end {key:?} has no instance", sys.name))?;
     let comp = sys.components.iter().find(|x| x.name == c).ok_or_else(|| format!("{}: no component {c}", sys.name))?;
-    if !model(comp.fmu)?.variables.iter().any(|x| x.name == v) {
+    if !model(comp.fmu)?.interface.variables.iter().any(|x| x.name == v) {
         return Err(format!("{}: {} has no variable {v}", sys.name, comp.fmu));
     }
     Ok((c, v))
@@ -199,7 +199,7 @@ pub fn ssd(sys: &System) -> Result<String> {
             esc(c.fmu)
         );
         let _ = writeln!(x, "        <ssd:Connectors>");
-        for v in info.variables {
+        for v in info.variables() {
             let kind = match v.causality {
                 Causality::Input => "input",
                 Causality::Output => "output",
@@ -208,7 +208,7 @@ pub fn ssd(sys: &System) -> Result<String> {
             let _ = writeln!(
                 x,
                 "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>",
-                esc(v.name),
+                esc(&v.name),
                 type_element(v.ty)
             );
         }
@@ -220,6 +220,7 @@ pub fn ssd(sys: &System) -> Result<String> {
             let _ = writeln!(x, "                <ssv:Parameters>");
             for (name, value) in c.parameters {
                 let var = info
+                    .interface
                     .variables
                     .iter()
                     .find(|v| v.name == *name && v.causality == Causality::Parameter)
