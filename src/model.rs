@@ -284,8 +284,10 @@ pub trait Model: Clone + Send + Sized + 'static {
     fn outputs(&self, values: &mut Values);
 
     /// First time derivative of a real output at the current state (`fmi2GetRealOutputDerivatives`,
-    /// order 1). `None` when the variable is not an output of this model.
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64>;
+    /// order 1), the inputs moving along `ders`: the input derivatives in force now (indexed by
+    /// slot like `values.reals`; those set by `fmi2SetRealInputDerivatives` after the last step
+    /// included, 0 where none was set). `None` when the variable is not an output of this model.
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64>;
 
     /// Append the dynamic state (not the parameters: those travel in `Values`) as plain bytes.
     fn write_state(&self, out: &mut Vec<u8>);

@@ -74,7 +74,7 @@ pub trait DynModel: Send {
     ) -> Result<(), ModelError>;
     /// No-op when empty.
     fn outputs(&self, values: &mut Values);
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64>;
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64>;
     /// Nothing when empty.
     fn write_state(&self, out: &mut Vec<u8>);
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
@@ -125,8 +125,8 @@ impl<M: Model> DynModel for Slot<M> {
             m.outputs(values)
         }
     }
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
-        self.0.as_ref()?.output_derivative(var, values)
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
+        self.0.as_ref()?.output_derivative(var, values, ders)
     }
     fn write_state(&self, out: &mut Vec<u8>) {
         if let Some(m) = &self.0 {

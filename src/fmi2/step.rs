@@ -131,7 +131,7 @@ impl Instance {
             let var = info.lookup(r).expect("checked");
             let d = s
                 .model
-                .output_derivative(var, &s.values)
+                .output_derivative(var, &s.values, &s.ders)
                 .ok_or_else(|| Fail::rejected(format!("{} has no output derivative", var.name)))?;
             if !d.is_finite() {
                 return Err(Fail::rejected(format!("the derivative of {} is {d}", var.name)));

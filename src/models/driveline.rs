@@ -56,11 +56,11 @@ impl Driveline {
         Longitudinal { params: self.params, source }
     }
 
-    /// The ODE at the current point, the throttle input being the store's (with the derivative
-    /// the host set for the last step).
-    fn current_system(&self, values: &Values) -> Longitudinal {
+    /// The ODE at the current point, the throttle input being the store's with its derivative
+    /// `dtau` (the value is read at the current time: the derivative only moves the rates).
+    fn current_system(&self, values: &Values, dtau: f64) -> Longitudinal {
         let tau = self.held.current([values.reals[real::THROTTLE_COMMAND]])[0];
-        self.system(self.state.t, tau, self.held.der[0])
+        self.system(self.state.t, tau, dtau)
     }
 
     /// The outputs of `sys` at time `t` and state `y` (values, or values and rates); without a
@@ -175,7 +175,7 @@ impl Model for Driveline {
     }
 
     fn outputs(&self, values: &mut Values) {
-        let o = self.outputs_of(&self.current_system(values), self.state.t, &self.state.y);
+        let o = self.outputs_of(&self.current_system(values, self.held.der[0]), self.state.t, &self.state.y);
         let v = &mut values.reals;
         v[real::V_X] = o.v;
         v[real::X] = o.x;
@@ -186,8 +186,8 @@ impl Model for Driveline {
         v[real::V_REF] = o.v_ref;
     }
 
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
-        let sys = self.current_system(values);
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
+        let sys = self.current_system(values, ders[real::THROTTLE_COMMAND]);
         let (t, y) = (self.state.t, self.state.y);
         let mut dy = [0.0; 3];
         let Ok(()) = sys.rhs(t, &y, &mut dy);

@@ -138,13 +138,13 @@ impl Isolator {
     }
 
     /// The time rates of the outputs now: the state moves along its own rates, the base along
-    /// (v, a, jerk), the jerk the excitation's closed form or the derivative the host set for
-    /// `a_o` (for `output_derivative`).
-    fn output_rates(&self, values: &Values) -> Result<IsolatorOutputs, DomainError> {
+    /// (v, a, jerk), the jerk the excitation's closed form or the derivative of `a_o` in force
+    /// now (`ders`, by slot; for `output_derivative`).
+    fn output_rates(&self, values: &Values, ders: &[f64]) -> Result<IsolatorOutputs, DomainError> {
         let b0 = self.base_at(&self.state, self.inputs_now(values));
         let jerk = match &self.excitation {
             Some(e) => e.jerk(self.state.t()),
-            None => self.held.der[2],
+            None => ders[gen::real::A_O],
         };
         let b = b0.with_rates(jerk);
         let o = match &self.state {
@@ -297,7 +297,7 @@ impl Model for Isolator {
         v[r::A_BASE] = o.base.a;
     }
 
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
         use gen::real as r;
         let pick = |o: &IsolatorOutputs| -> Option<f64> {
             match var.slot {
@@ -310,7 +310,7 @@ impl Model for Isolator {
                 slot => groups::strut::output_at(&gen::groups::STRUT_OUTPUTS, slot, &o.strut, o.s, o.v),
             }
         };
-        pick(&self.output_rates(values).ok()?)
+        pick(&self.output_rates(values, ders).ok()?)
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -71,7 +71,7 @@ pub fn along_trajectory<M: Model>(
             for (s, var) in samples.iter_mut().zip(&outputs) {
                 s.y[4 - k] = v.reals[var.slot];
                 if k == 2 {
-                    s.exact = m.output_derivative(var, &v).expect("an output derivative");
+                    s.exact = m.output_derivative(var, &v, &ders).expect("an output derivative");
                 }
             }
         }
@@ -102,4 +102,80 @@ pub fn assert_all(case: &str, samples: &[Sampled], delta: f64, floor: f64) -> f6
 /// The sample of the output `name`.
 pub fn get<'a>(samples: &'a [Sampled], name: &str) -> &'a Sampled {
     samples.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no output {name}"))
+}
+
+/// Runs `M` from `values` (start time 0, relative tolerance `rtol`) in steps of at most `h` to
+/// `t_end`, `inputs` setting the inputs and their derivatives at each communication point (at
+/// `t_end` too, after the last step), then the outputs there. Returns the model, the store and
+/// the input derivatives in force.
+pub fn run_to<M: Model>(
+    values: &Values,
+    inputs: &dyn Fn(f64, &mut Values, &mut [f64]),
+    t_end: f64,
+    h: f64,
+    rtol: f64,
+) -> (M, Values, Vec<f64>) {
+    let experiment = Experiment { start_time: 0.0, tolerance: rtol, stop_time: None, resource_dir: None };
+    let mut v = values.clone();
+    let mut ders = vec![0.0; v.reals.len()];
+    inputs(0.0, &mut v, &mut ders);
+    let mut m = M::initialize(&v, &experiment, &mut NoLog).expect("initialize");
+    let n = ((t_end / h).ceil() as usize).max(1);
+    for k in 0..n {
+        let (t, t_next) = (t_end * k as f64 / n as f64, t_end * (k + 1) as f64 / n as f64);
+        let signal = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
+        m.do_step(t, t_next - t, &v.clone(), &signal, &mut NoLog).expect("step");
+        inputs(t_next, &mut v, &mut ders);
+    }
+    m.outputs(&mut v);
+    (m, v, ders)
+}
+
+/// The host sets the derivative of the input at `slot` to `d2` after a step, without stepping
+/// again: each real output's derivative must move by ∂y/∂u · (d2 − d1) (the chain rule; d1 the
+/// derivative in force before), ∂y/∂u the central difference over ±`eps` of the outputs in the
+/// input's value (direct feedthrough: the outputs follow an input set after a step). Checked
+/// within 10⁻⁶ relative (the difference's truncation), its round-off (4 ε max|y| / eps · |d2 −
+/// d1|) and `abs`; returns the number of outputs whose derivative moved.
+pub fn assert_follows_input_derivative<M: Model>(
+    m: &M,
+    v: &Values,
+    ders: &[f64],
+    slot: usize,
+    d2: f64,
+    eps: f64,
+    abs: f64,
+) -> usize {
+    let mut changed = ders.to_vec();
+    changed[slot] = d2;
+    let mut moved = 0;
+    let at = |u: f64| {
+        let mut w = v.clone();
+        w.reals[slot] = u;
+        m.outputs(&mut w);
+        w
+    };
+    let (up, down) = (at(v.reals[slot] + eps), at(v.reals[slot] - eps));
+    for var in M::info().variables.iter().filter(|x| x.ty == VarType::Real && x.causality == Causality::Output) {
+        let (Some(d_old), Some(d_new)) = (m.output_derivative(var, v, ders), m.output_derivative(var, v, &changed))
+        else {
+            continue;
+        };
+        let dy_du = (up.reals[var.slot] - down.reals[var.slot]) / (2.0 * eps);
+        let expected = dy_du * (d2 - ders[slot]);
+        let err = (d_new - d_old - expected).abs();
+        let big = up.reals[var.slot].abs().max(down.reals[var.slot].abs());
+        let round_off = 4.0 * f64::EPSILON * big / eps * (d2 - ders[slot]).abs();
+        println!("{}: moved {:.6e}, chain rule {expected:.6e}", var.name, d_new - d_old);
+        assert!(
+            err <= 1e-6 * expected.abs().max((d_new - d_old).abs()) + round_off + abs,
+            "{}: the derivative moved by {} for the chain rule's {expected}",
+            var.name,
+            d_new - d_old
+        );
+        if (d_new - d_old).abs() > abs {
+            moved += 1;
+        }
+    }
+    moved
 }

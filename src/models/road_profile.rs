@@ -177,8 +177,8 @@ impl Model for RoadProfile {
         }
     }
 
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
-        let (x, v) = self.drive(values, None);
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
+        let (x, v) = self.drive(values, Some(ders));
         if let Some(i) = real::Y_R.iter().position(|&s| s == var.slot) {
             return Some(self.eval(x, v).2[i]);
         }

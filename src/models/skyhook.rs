@@ -125,9 +125,10 @@ impl Model for Skyhook {
         }
     }
 
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
         let x = self.held.current(raw_inputs(values));
-        let o = self.eval(&std::array::from_fn(|k| jet(x[k], self.held.der[k])));
+        let dx = input_slots().map(|s| ders[s]);
+        let o = self.eval(&std::array::from_fn(|k| jet(x[k], dx[k])));
         if let Some(i) = real::STATION_U_ORIFICE.iter().position(|&s| s == var.slot) {
             Some(o[i].0.eps)
         } else {

@@ -145,16 +145,18 @@ impl Model for SprungMass {
     /// base inputs along their derivatives), and the strut's motion their difference. At the
     /// excitation's start (the harmonic's velocity jumps there) they are right-sided, like the
     /// motion itself.
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
         use gen::real as r;
         let u = self.inputs_now(values);
-        let der = self.held.der;
         let o = self.eval(u, 0.0);
         let (dz_o, dv_o, da_o) = match &self.excitation {
             Some(e) => (o.base.v, o.base.a, e.jerk(self.t)),
-            None => (u[2], u[3], der[3]),
+            None => (u[2], u[3], ders[r::A_O]),
         };
-        let da_p = der[0] / self.body.m;
+        // F's rate: the slope the linear extrapolation moves it along, else the derivative in
+        // force now.
+        let df = if self.linear_f { self.held.der[0] } else { ders[r::F] };
+        let da_p = df / self.body.m;
         Some(match var.slot {
             r::Z_P => o.body.v_p,
             r::V_P => o.a_p,

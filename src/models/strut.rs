@@ -125,7 +125,8 @@ pub(crate) fn solve_error(e: SolveError<DomainError>) -> ModelError {
 pub(crate) struct HeldInputs<const K: usize> {
     pub raw: [f64; K],
     pub end: [f64; K],
-    /// Input derivatives during the last step.
+    /// Input derivatives during the last step (whether the next step continues it; the output
+    /// derivatives read those in force now, which the host may have set since).
     pub der: [f64; K],
 }
 
@@ -216,10 +217,11 @@ impl Strut {
         }
     }
 
-    /// The time rates of the outputs now: the inputs (s, v, a) move along (v, a, ȧ), ȧ as the
-    /// host set it, and the internal state along its own rates (for `output_derivative`).
-    fn output_rates(&self, u: [f64; 3]) -> Option<StrutOutputs> {
-        let a_dot = self.held.der[2];
+    /// The time rates of the outputs now: the inputs (s, v, a) move along (v, a, ȧ), ȧ the
+    /// derivative of `a` in force now (`ders`, by slot), and the internal state along its own
+    /// rates (for `output_derivative`).
+    fn output_rates(&self, u: [f64; 3], ders: &[f64]) -> Option<StrutOutputs> {
+        let a_dot = ders[gen::real::A];
         let uj = [jet(u[0], u[1]), jet(u[1], u[2]), jet(u[2], a_dot)];
         let y = self.fluid_state.y;
         let mut dx = [0.0; 4];
@@ -344,9 +346,9 @@ impl Model for Strut {
         }
     }
 
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
         let u = self.inputs_now(values);
-        let rates = self.output_rates(u)?;
+        let rates = self.output_rates(u, ders)?;
         if var.slot == gen::real::F_DYN {
             return Some(rates.f_dyn);
         }

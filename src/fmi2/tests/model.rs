@@ -215,13 +215,14 @@ impl Model for TestModel {
         values.booleans[0] = self.saturated;
     }
 
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
         let k = values.reals[real::K];
         let u = values.reals[real::U];
         let x_dot = u - k * self.x;
         match var.vr {
             vr::X => Some(x_dot),
-            vr::Y => Some(values.reals[real::GAIN] * k * x_dot),
+            // y = gain·k·x + u: ẏ = gain·k·ẋ + u̇.
+            vr::Y => Some(values.reals[real::GAIN] * k * x_dot + ders[real::U]),
             _ => None,
         }
     }
@@ -261,8 +262,8 @@ impl Model for OtherModel {
     fn outputs(&self, values: &mut Values) {
         self.0.outputs(values)
     }
-    fn output_derivative(&self, var: &VarInfo, values: &Values) -> Option<f64> {
-        self.0.output_derivative(var, values)
+    fn output_derivative(&self, var: &VarInfo, values: &Values, ders: &[f64]) -> Option<f64> {
+        self.0.output_derivative(var, values, ders)
     }
     fn write_state(&self, out: &mut Vec<u8>) {
         self.0.write_state(out)

@@ -254,6 +254,31 @@ fn output_derivatives_of_order_one() {
     }
 }
 
+/// The output derivatives see the input derivatives in force now: one set after the step (and
+/// before any other) moves ẏ = gain·k·ẋ + u̇ by exactly the new u̇, while x, which the input
+/// does not feed through, keeps its rate.
+#[test]
+fn output_derivatives_follow_input_derivatives_set_after_the_step() {
+    let f = in_state(FmiState::StepComplete);
+    assert_eq!(f.set_real(vr::U, 1.5), Status::Ok);
+    // SAFETY: `f.c` is a live test instance; pointers are locals that outlive the call.
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &vr::U, 1, &1, &0.25) }, Status::Ok);
+    assert_eq!(f.step(0.0, 0.1), Status::Ok);
+    let get = |v: u32| {
+        let mut d = 0.0;
+        // SAFETY: `f.c` is a live test instance; pointers are locals that outlive the call.
+        assert_eq!(unsafe { fmi2GetRealOutputDerivatives(f.c, &v, 1, &1, &mut d) }, Status::Ok);
+        d
+    };
+    let (x, u, k) = (f.get_real(vr::X), f.get_real(vr::U), 2.0);
+    assert_eq!(u, 1.5 + 0.25 * 0.1);
+    assert_eq!(get(vr::Y), k * (u - k * x) + 0.25);
+    // SAFETY: `f.c` is a live test instance; pointers are locals that outlive the call.
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, &vr::U, 1, &1, &-3.0) }, Status::Ok);
+    assert_eq!(get(vr::X), u - k * x);
+    assert_eq!(get(vr::Y), k * (u - k * x) - 3.0);
+}
+
 #[test]
 fn status_getters() {
     let f = in_state(FmiState::StepComplete);

@@ -79,10 +79,11 @@ fn output_derivatives_are_the_state_derivatives() {
     let var = |slot: usize| {
         gen::INFO.variables.iter().find(|x| x.slot == slot && x.ty == crate::model::VarType::Real).unwrap()
     };
-    assert_eq!(m.output_derivative(var(real::X), &v), Some(v.reals[real::V_X]));
-    assert_eq!(m.output_derivative(var(real::V_X), &v), Some(v.reals[real::A_X]));
+    let ders = vec![0.0; v.reals.len()];
+    assert_eq!(m.output_derivative(var(real::X), &v, &ders), Some(v.reals[real::V_X]));
+    assert_eq!(m.output_derivative(var(real::V_X), &v, &ders), Some(v.reals[real::A_X]));
     // During the ramp the reference rises at a_ref = 1 m/s².
-    let dv_ref = m.output_derivative(var(real::V_REF), &v).unwrap();
+    let dv_ref = m.output_derivative(var(real::V_REF), &v, &ders).unwrap();
     assert!((dv_ref - 1.0).abs() < 1e-6, "{dv_ref}");
 }
 
@@ -133,4 +134,25 @@ fn output_derivatives_match_differences_along_the_trajectory() {
         assert_eq!(get(&s, "v_ref").exact, if t_m < 6.94 { 1.0 } else { 0.0 }, "{case}");
     }
     println!("worst relative error {worst:.2e}");
+}
+
+/// A throttle derivative set after a step, with no step since, moves the output derivatives by
+/// the chain rule (the throttle output by exactly the change inside the band).
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    let mut v = values();
+    v.integers[gen::integer::MODE] = gen::enums::driveline_mode::THROTTLE_INPUT;
+    v.reals[real::V_0] = 5.0;
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        v.reals[real::THROTTLE_COMMAND] = 0.3 + 0.2 * t;
+        d[real::THROTTLE_COMMAND] = 0.2;
+    };
+    let (m, v, ders) = run_to::<Driveline>(&v, &input, 1.0, 0.01, 1e-8);
+    let moved = assert_follows_input_derivative(&m, &v, &ders, real::THROTTLE_COMMAND, -0.7, 1e-6, 1e-9);
+    assert!(moved >= 2, "{moved}");
+    let var = gen::INFO.variables.iter().find(|x| x.name == "throttle").unwrap();
+    let mut changed = ders.clone();
+    changed[real::THROTTLE_COMMAND] = -0.7;
+    assert_eq!(m.output_derivative(var, &v, &changed), Some(-0.7));
 }

@@ -120,7 +120,7 @@ fn input_excitation_follows_the_inputs_and_derivatives() {
     // The mass has followed the 5 cm step up.
     assert!(v.reals[r::Z_P] > 0.03, "{}", v.reals[r::Z_P]);
     let var = gen::INFO.lookup(gen::vr::Z_P).unwrap();
-    let d = m.output_derivative(var, &v).unwrap();
+    let d = m.output_derivative(var, &v, &ders).unwrap();
     assert!((d - v.reals[r::V_P]).abs() < 1e-6 * (1.0 + d.abs()), "{d} vs {}", v.reals[r::V_P]);
 }
 
@@ -338,7 +338,10 @@ fn output_derivatives_match_the_trajectory(spring: i32, fluid: i32, from_inputs:
     m.outputs(&mut v);
     let before = read(&v);
     step(&mut m, &mut v, t, eps);
-    let exact: Vec<f64> = outputs.iter().map(|x| m.output_derivative(x, &v).unwrap()).collect();
+    // The input derivatives in force: those set at the step's start.
+    let mut now = vec![0.0; v.reals.len()];
+    set(t, &mut v.clone(), &mut now);
+    let exact: Vec<f64> = outputs.iter().map(|x| m.output_derivative(x, &v, &now).unwrap()).collect();
     step(&mut m, &mut v, t_1, eps);
     let after = read(&v);
     for (i, x) in outputs.iter().enumerate() {
@@ -368,4 +371,36 @@ fn output_derivatives_are_exact_linear_spring() {
     use gen::enums::{fluid, spring};
     output_derivatives_match_the_trajectory(spring::LINEAR, fluid::INCOMPRESSIBLE, false);
     output_derivatives_match_the_trajectory(spring::LINEAR, fluid::INCOMPRESSIBLE, true);
+}
+
+/// An input derivative set after a step, with no step since, moves the output derivatives by
+/// the chain rule: the base driven by the inputs (the harmonic's motion), the jerk of a_o
+/// changed to 3 m/s³ at t = 0.83 s. a_base moves by exactly the change; the strut's
+/// acceleration by its negative.
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    use gen::real as r;
+    for fluid in [gen::enums::fluid::INCOMPRESSIBLE, gen::enums::fluid::COMPRESSIBLE] {
+        let mut v = values();
+        v.integers[gen::integer::STRUT_FLUID] = fluid;
+        v.integers[gen::integer::EXCITATION_KIND] = gen::enums::excitation_kind::INPUT;
+        let exc = Excitation::Harmonic { z: 0.05, f: 1.0, t_0: 0.0 };
+        let set = |t: f64, v: &mut Values, ders: &mut [f64]| {
+            let b = exc.at(t);
+            (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (b.z, b.v, b.a);
+            (ders[r::Z_O], ders[r::V_O], ders[r::A_O]) = (b.v, b.a, exc.jerk(t));
+        };
+        let (m, v, ders) = run_to::<Isolator>(&v, &set, 0.83, 1e-3, 1e-10);
+        let moved = assert_follows_input_derivative(&m, &v, &ders, r::A_O, 3.0, 1e-4, 1e-9);
+        assert!(moved >= 1, "fluid {fluid}: no output derivative depends on the derivative of a_o");
+        let d = |var: &str, ders: &[f64]| {
+            let x = gen::INFO.variables.iter().find(|x| x.name == var).unwrap();
+            m.output_derivative(x, &v, ders).unwrap()
+        };
+        let mut changed = ders.clone();
+        changed[r::A_O] = 3.0;
+        assert_eq!(d("a_base", &changed), 3.0);
+        assert_eq!(d("a_base", &ders), exc.jerk(0.83));
+    }
 }

@@ -46,7 +46,7 @@ fn random_profile_at_each_offset() {
         assert!((out.reals[real::Y_R[i]] - y).abs() <= ey + 1e-12, "point {}", i + 1);
         assert!((out.reals[real::DY_R[i]] - s).abs() <= ed + 1e-10, "point {}", i + 1);
         // The time rate at 10 m/s.
-        let rate = m.output_derivative(var(real::Y_R[i]), &out).unwrap();
+        let rate = m.output_derivative(var(real::Y_R[i]), &out, &ders).unwrap();
         assert!((rate - 10.0 * s).abs() <= 10.0 * ed + 1e-9, "point {}", i + 1);
     }
 }
@@ -198,4 +198,21 @@ fn output_derivatives_match_differences_along_the_trajectory() {
     }
     std::fs::remove_dir_all(&dir).ok();
     println!("worst relative error {worst:.2e}");
+}
+
+/// With the distance as input, its derivative set after a step (no step since) is the speed
+/// the output derivatives use: dy_R[i]/dt = slope · v, by the chain rule.
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    let mut v = values();
+    v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::RANDOM;
+    v.integers[integer::X_SOURCE] = enums::xsource::DISTANCE;
+    let distance = |t: f64, v: &mut Values, d: &mut [f64]| {
+        v.reals[real::X] = 3.0 + 1.5 * t;
+        d[real::X] = 1.5;
+    };
+    let (m, v, ders) = run_to::<RoadProfile>(&v, &distance, 0.4, 0.01, 1e-6);
+    let moved = assert_follows_input_derivative(&m, &v, &ders, real::X, 4.0, 1e-7, 1e-9);
+    assert!(moved >= N_POINTS, "{moved}");
 }

@@ -129,3 +129,26 @@ fn output_derivatives_match_differences_along_the_trajectory() {
     }
     println!("worst relative error {worst:.2e}");
 }
+
+/// An input derivative set after a step, with no step since, moves the output derivatives by
+/// the chain rule: the mount's velocity at station 1 under the continuous skyhook law.
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    use gen::enums::{control_law, control_variant};
+    let mut v = values();
+    v.integers[gen::integer::MODE] = control_law::SKYHOOK;
+    v.integers[gen::integer::VARIANT] = control_variant::CONTINUOUS;
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        for i in 0..N {
+            let slots = [real::STATION_V[i], real::STATION_V_MOUNT[i], real::WHEEL_V[i]];
+            for (k, slot) in slots.into_iter().enumerate() {
+                let (x, dx) = ([0.3, -0.3, 0.2][k], [0.5, -0.4, 0.3][k]);
+                (v.reals[slot], d[slot]) = (x + dx * (t - 0.5), dx);
+            }
+        }
+    };
+    let (m, v, ders) = run_to::<Skyhook>(&v, &input, 0.5, 0.05, 1e-6);
+    let moved = assert_follows_input_derivative(&m, &v, &ders, real::STATION_V_MOUNT[0], 2.0, 1e-7, 1e-9);
+    assert!(moved >= 1, "{moved}");
+}

@@ -77,7 +77,7 @@ fn base_follows_the_inputs_in_input_mode() {
     assert!((v.reals[r::A] - 3.0).abs() < 1e-12);
     // The time derivative of s is v (central differences of the closed form).
     let var = gen::INFO.variables.iter().find(|x| x.name == "s").unwrap();
-    let ds = m.output_derivative(var, &v).unwrap();
+    let ds = m.output_derivative(var, &v, &vec![0.0; v.reals.len()]).unwrap();
     assert!((ds - v.reals[r::V]).abs() < 1e-6, "{ds}");
 }
 
@@ -126,9 +126,10 @@ fn output_derivatives_at_the_harmonic_start_are_right_sided() {
     let m = SprungMass::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
     let var = |n: &str| gen::INFO.variables.iter().find(|x| x.name == n).unwrap();
     let w = 2.0 * std::f64::consts::PI;
-    let dz = m.output_derivative(var("z_base"), &v).unwrap();
+    let ders = vec![0.0; v.reals.len()];
+    let dz = m.output_derivative(var("z_base"), &v, &ders).unwrap();
     assert!((dz - 0.05 * w).abs() < 1e-6, "{dz}");
-    let dv = m.output_derivative(var("v"), &v).unwrap();
+    let dv = m.output_derivative(var("v"), &v, &ders).unwrap();
     assert!(dv.abs() < 1e-3, "{dv}");
 }
 
@@ -203,7 +204,9 @@ fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
         v.integers[gen::integer::EXCITATION_KIND] = kind;
         (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02, -0.3, 4.0);
         let model = run(&mut v, 7, 0.01, |t| m * 9.81 + k * t, k);
-        let held = model.held;
+        // The derivatives in force: those `run` set.
+        let mut ders = vec![0.0; v.reals.len()];
+        ders[r::F] = k;
         let u = model.inputs_now(&v);
         let dt = 1e-7;
         let (p, q) = (model.eval(u, dt), model.eval(u, -dt));
@@ -220,12 +223,34 @@ fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
         ];
         for (name, pick) in picks {
             let var = gen::INFO.variables.iter().find(|x| x.name == name).unwrap();
-            let exact = model.output_derivative(var, &v).unwrap();
+            let exact = model.output_derivative(var, &v, &ders).unwrap();
             let fd = (pick(&p) - pick(&q)) / (2.0 * dt);
             assert!((exact - fd).abs() < 1e-6 * (1.0 + fd.abs()), "kind {kind} {name}: {exact} vs {fd}");
         }
         // The force's rate reaches the body's jerk: ȧ_p = Ḟ/M.
         let var = gen::INFO.variables.iter().find(|x| x.name == "a_p").unwrap();
-        assert_eq!(model.output_derivative(var, &v).unwrap(), held.der[0] / m);
+        assert_eq!(model.output_derivative(var, &v, &ders).unwrap(), k / m);
     }
+}
+
+/// An input derivative set after a step, with no step since, moves the output derivatives by
+/// the chain rule: Ḟ changed to −2000 N/s moves ȧ_p by ΔḞ/M and ȧ (= ȧ_o − ȧ_p) by its
+/// negative; the base inputs' jerk changed moves ȧ_base.
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    let mut v = values();
+    v.integers[gen::integer::EXCITATION_KIND] = gen::enums::excitation_kind::INPUT;
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        (v.reals[r::F], d[r::F]) = (500.0 * 9.81 + 600.0 * t, 600.0);
+        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02 - 0.3 * t + 2.0 * t * t, -0.3 + 4.0 * t, 4.0);
+        (d[r::Z_O], d[r::V_O], d[r::A_O]) = (-0.3 + 4.0 * t, 4.0, 0.0);
+    };
+    let (m, v, ders) = run_to::<SprungMass>(&v, &input, 0.07, 0.01, 1e-6);
+    assert_eq!(assert_follows_input_derivative(&m, &v, &ders, r::F, -2000.0, 1.0, 1e-9), 2);
+    assert_eq!(assert_follows_input_derivative(&m, &v, &ders, r::A_O, 7.0, 1e-6, 1e-9), 2);
+    let var = gen::INFO.variables.iter().find(|x| x.name == "a_p").unwrap();
+    let mut changed = ders.clone();
+    changed[r::F] = -2000.0;
+    assert_eq!(m.output_derivative(var, &v, &changed), Some(-2000.0 / 500.0));
 }

@@ -130,7 +130,7 @@ fn outputs_follow_extrapolated_inputs_then_new_inputs() {
     assert_eq!(v.reals[gen::real::STRUT_S], 0.02);
     // Output derivative of F: ∂F/∂s·v + ∂F/∂v·a, here with a = 0 the gas rate·v.
     let var = gen::INFO.lookup(gen::vr::STRUT_F_SPRING).unwrap();
-    let d = m.output_derivative(var, &v).unwrap();
+    let d = m.output_derivative(var, &v, &vec![0.0; v.reals.len()]).unwrap();
     let st = m.strut;
     let k = |s: f64| st.incompressible(s, 0.2, 0.0, 0.0).unwrap().f_spring;
     let fd = (k(0.02 + 1e-6) - k(0.02 - 1e-6)) / 2e-6 * 0.2;
@@ -256,7 +256,7 @@ fn unknown_input_extrapolation_code_is_refused_by_name() {
 /// Every real output's derivative against central differences of the output along a simulated
 /// trajectory ([`crate::models::rate_check`]): s a cubic in t, its rate and acceleration as
 /// inputs with their derivatives, outside the friction band and the stops at t = 0.31 s. (A
-/// cubic: its jerk is constant, and the model takes ȧ from the derivatives of the last step.)
+/// cubic: its jerk is constant, the derivative of `a` the same at every point.)
 fn output_derivatives_match_the_trajectory(fluid: i32) {
     use crate::models::rate_check::{along_trajectory, assert_all};
     use gen::real as r;
@@ -285,4 +285,25 @@ fn output_derivatives_are_exact_incompressible() {
 #[test]
 fn output_derivatives_are_exact_compressible() {
     output_derivatives_match_the_trajectory(gen::enums::fluid::COMPRESSIBLE);
+}
+
+/// An input derivative set after a step, with no step since, moves the output derivatives by
+/// the chain rule: on the cubic motion above, ȧ changes from 1.8 to −5 m/s³ at t = 0.31 s; the
+/// incompressible strut's force feels a through the fluid's inertia.
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    use gen::real as r;
+    let mut v = values();
+    v.integers[gen::integer::STRUT_FLUID] = gen::enums::fluid::INCOMPRESSIBLE;
+    let inputs = |t: f64, v: &mut Values, d: &mut [f64]| {
+        let u = [0.02 + 0.1 * t - 0.2 * t * t + 0.3 * t.powi(3), 0.1 - 0.4 * t + 0.9 * t * t, -0.4 + 1.8 * t];
+        let du = [u[1], u[2], 1.8];
+        for (k, slot) in [r::S, r::V, r::A].into_iter().enumerate() {
+            (v.reals[slot], d[slot]) = (u[k], du[k]);
+        }
+    };
+    let (m, v, ders) = run_to::<Strut>(&v, &inputs, 0.31, 1e-3, 1e-12);
+    let moved = assert_follows_input_derivative(&m, &v, &ders, r::A, -5.0, 1e-4, 1e-9);
+    assert!(moved >= 1, "no output derivative depends on the derivative of a");
 }

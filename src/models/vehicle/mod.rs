@@ -248,8 +248,8 @@ impl Model for Vehicle {
         self.write_outputs(values)
     }
 
-    fn output_derivative(&self, var: &VarInfo, _values: &Values) -> Option<f64> {
-        self.output_derivative_of(var)
+    fn output_derivative(&self, var: &VarInfo, _values: &Values, ders: &[f64]) -> Option<f64> {
+        self.output_derivative_of(var, ders)
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -9,6 +9,7 @@ use crate::physics::strut::DesignFlags;
 use crate::physics::vehicle::dynamics::{StationModel, StationState, N_MECH};
 use crate::physics::vehicle::geometry::{yw, N_DOF, N_STATIONS, PHI, YH};
 use crate::physics::vehicle::ode::N_MAX;
+use crate::physics::vehicle::terrain::RoadInput;
 use crate::physics::vehicle::StationDomainError;
 
 impl Vehicle {
@@ -120,11 +121,12 @@ impl Vehicle {
 
     /// The time derivative of a state output from the model's own derivatives: the state's
     /// rates q̇, the accelerations q̈ of the equations of motion (A.10) at the current state, the
-    /// forward speed, the terrain's rate under each wheel, and for the arm rotation θ_i, the
+    /// forward speed, the terrain's rate under each wheel (`road`: an input terrain moving along
+    /// the derivatives in force now), and for the arm rotation θ_i, the
     /// shock-axis compression δ_i and its rate, and the hull points' vertical velocities the
     /// chain rule through their linear forms in q and q̇ (A.14, A.18, N13).
     /// `None` for the outputs that are not such a function of the state.
-    fn state_output_derivative(&self, slot: usize) -> Option<f64> {
+    fn state_output_derivative(&self, slot: usize, road: &RoadInput) -> Option<f64> {
         let y = self.state();
         let qd = &y[N_DOF..N_MECH];
         let acc = || self.current.as_ref().map(|e| e.acc).or_else(|| self.evaluate_now().ok().map(|e| e.acc));
@@ -155,7 +157,7 @@ impl Vehicle {
                     let a = acc()?;
                     self.mounts[i].vertical_acceleration(a[YH], a[PHI])
                 } else if let Some(i) = station(&real::WHEEL_Y_R) {
-                    self.terrain.elevation_rates(self.time(), self.x, self.v_x, &self.road)[i]
+                    self.terrain.elevation_rates(self.time(), self.x, self.v_x, road)[i]
                 } else {
                     return None;
                 }
@@ -194,19 +196,19 @@ impl Vehicle {
     }
 
     /// The time rates of the evaluated outputs now: the state as dual numbers carrying its own
-    /// rates ẏ = f(y), the terrain under each wheel and the orifice factors carrying theirs,
-    /// through [`crate::physics::vehicle::dynamics::Vehicle::evaluate_into`]: exact, no
-    /// differences.
-    fn evaluation_rates(&self) -> Option<Evaluation> {
+    /// rates ẏ = f(y), the terrain under each wheel and the orifice factors carrying theirs
+    /// (`road` and `du`: the input derivatives in force now), through
+    /// [`crate::physics::vehicle::dynamics::Vehicle::evaluate_into`]: exact, no differences.
+    fn evaluation_rates(&self, road: &RoadInput, du: &[f64; N_STATIONS]) -> Option<Evaluation> {
         let (y, t, n) = (self.state(), self.time(), self.phys.n_states());
         let y_r = self.elevations(t);
-        let dy_r = self.terrain.elevation_rates(t, self.x, self.v_x, &self.road);
+        let dy_r = self.terrain.elevation_rates(t, self.x, self.v_x, road);
         let u = self.orifice.at(t);
         let mut dy = [0.0; N_MAX];
         self.phys.rhs(y, &y_r, &u, &mut dy[..n]).ok()?;
         let yj: [Dual64; N_MAX] = std::array::from_fn(|k| if k < n { jet(y[k], dy[k]) } else { jet(0.0, 0.0) });
         let y_rj = std::array::from_fn(|i| jet(y_r[i], dy_r[i]));
-        let uj = std::array::from_fn(|i| jet(u[i], self.orifice.du[i]));
+        let uj = std::array::from_fn(|i| jet(u[i], du[i]));
         let mut acc = [jet(0.0, 0.0); N_DOF];
         let mut st = [StationState::zero(); N_STATIONS];
         self.phys.evaluate_into(&yj[..n], &y_rj, &uj, &mut acc, &mut st).ok()?;
@@ -215,14 +217,18 @@ impl Vehicle {
 
     /// [`crate::model::Model::output_derivative`]: exact for every real output, the state
     /// outputs from the state's rates ([`Self::state_output_derivative`]), the evaluated ones
-    /// from [`Self::evaluation_rates`].
-    pub(super) fn output_derivative_of(&self, var: &VarInfo) -> Option<f64> {
-        if let Some(d) = self.state_output_derivative(var.slot) {
+    /// from [`Self::evaluation_rates`]; the inputs move along `ders` (by slot), the derivatives
+    /// in force now: the terrain inputs y_R[i] (an input terrain) and the orifice factors of
+    /// the hydropneumatic stations (the others hold u = 1).
+    pub(super) fn output_derivative_of(&self, var: &VarInfo, ders: &[f64]) -> Option<f64> {
+        let road = RoadInput { dy: real::Y_R.map(|s| ders[s]), ..self.road };
+        if let Some(d) = self.state_output_derivative(var.slot, &road) {
             return Some(d);
         }
         if var.causality != Causality::Output || var.ty != VarType::Real {
             return None;
         }
-        self.evaluated_rate(var.slot, &self.evaluation_rates()?)
+        let du = std::array::from_fn(|i| if self.hydropneumatic(i) { ders[real::STATION_U_ORIFICE[i]] } else { 0.0 });
+        self.evaluated_rate(var.slot, &self.evaluation_rates(&road, &du)?)
     }
 }

@@ -24,7 +24,7 @@ pub(super) struct StepInputs {
 }
 
 impl Vehicle {
-    fn hydropneumatic(&self, i: usize) -> bool {
+    pub(super) fn hydropneumatic(&self, i: usize) -> bool {
         matches!(self.phys.stations[i], StationModel::Hydropneumatic(..))
     }
 

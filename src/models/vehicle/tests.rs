@@ -345,14 +345,15 @@ fn at_rest_the_outputs_keep_their_bits() {
 fn output_derivatives_match_the_motion() {
     let (m, v) = run(&values(), 0.7, 1e-3);
     let var = |vr| gen::INFO.lookup(vr).unwrap();
-    let a_h = m.output_derivative(var(gen::vr::V_H), &v).unwrap();
+    let ders = vec![0.0; v.reals.len()];
+    let a_h = m.output_derivative(var(gen::vr::V_H), &v, &ders).unwrap();
     assert!(
         (a_h - v.reals[real::A_H]).abs() < 1e-6 * v.reals[real::A_H].abs().max(1.0),
         "{a_h} vs {}",
         v.reals[real::A_H]
     );
-    assert_eq!(m.output_derivative(var(gen::vr::Y_H), &v).unwrap(), v.reals[real::V_H]);
-    assert!((m.output_derivative(var(gen::vr::X), &v).unwrap() - 4.17).abs() < 1e-12);
+    assert_eq!(m.output_derivative(var(gen::vr::Y_H), &v, &ders).unwrap(), v.reals[real::V_H]);
+    assert!((m.output_derivative(var(gen::vr::X), &v, &ders).unwrap() - 4.17).abs() < 1e-12);
 }
 
 /// A vehicle with hydropneumatic stations 1 and 5 over `terrain_kind` (the bump `x_o` m ahead)
@@ -436,7 +437,8 @@ fn state_output_derivatives_are_the_models_own_rates() {
     v.integers[integer::STATION_1_KIND] = enums::station_kind::HYDROPNEUMATIC;
     let (m, out) = run(&v, 0.62, 1e-3);
     let var = |vr| gen::INFO.lookup(vr).unwrap();
-    let d = |vr| m.output_derivative(var(vr), &out).unwrap();
+    let ders = vec![0.0; out.reals.len()];
+    let d = |vr| m.output_derivative(var(vr), &out, &ders).unwrap();
     assert_eq!(d(gen::vr::Y_H), out.reals[real::V_H]);
     assert_eq!(d(gen::vr::V_H), out.reals[real::A_H]);
     assert_eq!(d(gen::vr::PHI_H), out.reals[real::OMEGA_H]);
@@ -927,9 +929,9 @@ fn output_derivatives_match_the_trajectory(kinds: [i32; N_STATIONS], fluid: i32,
                 before = read(&out);
             }
             if k == 1 {
-                exact = outputs.iter().map(|x| m.output_derivative(x, &v).unwrap()).collect();
+                exact = outputs.iter().map(|x| m.output_derivative(x, &v, &ders).unwrap()).collect();
                 let ride = gen::INFO.variables.iter().filter(|x| x.name.starts_with("ride."));
-                assert!(ride.clone().count() >= 6 && ride.clone().all(|x| m.output_derivative(x, &v).is_none()));
+                assert!(ride.clone().count() >= 6 && ride.clone().all(|x| m.output_derivative(x, &v, &ders).is_none()));
             }
         }
         m.outputs(&mut out);
@@ -970,4 +972,65 @@ fn output_derivatives_are_exact_hydropneumatic_incompressible_with_orifice_comma
 fn output_derivatives_are_exact_hydropneumatic_compressible_with_orifice_commands() {
     let (h, b) = (enums::station_kind::HYDROPNEUMATIC, enums::station_kind::TORSION_BAR);
     output_derivatives_match_the_trajectory([h, b, b, b, h], enums::fluid::COMPRESSIBLE, 2.0, &[0.31, 0.77, 1.43]);
+}
+
+/// Input derivatives set after a step, with no step since, move the output derivatives by the
+/// chain rule. The orifice factor of station 1 (hydropneumatic, incompressible: its damping
+/// enters the accelerations, forces and pressures at once): ∂y/∂u from central differences of
+/// the outputs evaluated at u ± 10⁻⁶ (plain numbers, not the dual numbers of the derivative
+/// code). An input terrain: the rate of wheel[i].y_R is the derivative of y_R[i] set last.
+#[test]
+fn output_derivatives_follow_input_derivatives_set_after_the_step() {
+    let mut v = values();
+    v.integers[integer::STATION_1_KIND] = enums::station_kind::HYDROPNEUMATIC;
+    v.integers[integer::TERRAIN_KIND] = enums::terrain_kind::INPUT;
+    let mut m = Vehicle::initialize(&v, &experiment(), &mut NoLog).unwrap();
+    let u = real::STATION_U_ORIFICE[0];
+    let mut ders = vec![0.0; v.reals.len()];
+    for k in 0..40 {
+        let t = k as f64 * 0.005;
+        (v.reals[u], ders[u]) = (1.0 + 0.5 * t, 0.5);
+        for (i, &y) in real::Y_R.iter().enumerate() {
+            (v.reals[y], ders[y]) = (0.01 * (i as f64 + 1.0) * t, 0.01 * (i as f64 + 1.0));
+        }
+        let inputs = InputSignal { t_c: t, reals: &v.reals, ders: &ders };
+        m.do_step(t, 0.005, &v, &inputs, &mut NoLog).unwrap();
+    }
+    let mut out = v.clone();
+    m.outputs(&mut out);
+    let outputs: Vec<_> = gen::INFO
+        .variables
+        .iter()
+        .filter(|x| x.causality == Causality::Output && x.ty == VarType::Real && !x.name.starts_with("ride."))
+        .collect();
+    let (d1, d2, eps) = (0.5, -4.0, 1e-6);
+    let mut changed = ders.clone();
+    changed[u] = d2;
+    let at = |du: f64| {
+        let mut p = m.clone();
+        p.orifice.u[0] += du;
+        p.current = None;
+        let mut w = out.clone();
+        p.write_outputs(&mut w);
+        w
+    };
+    let (up, down) = (at(eps), at(-eps));
+    let mut moved = 0;
+    for x in &outputs {
+        let (old, new) =
+            (m.output_derivative(x, &out, &ders).unwrap(), m.output_derivative(x, &out, &changed).unwrap());
+        let expected = (up.reals[x.slot] - down.reals[x.slot]) / (2.0 * eps) * (d2 - d1);
+        let big = up.reals[x.slot].abs().max(down.reals[x.slot].abs());
+        let bound = 1e-5 * expected.abs() + 4.0 * f64::EPSILON * big / eps * (d2 - d1).abs() + 1e-9;
+        assert!((new - old - expected).abs() <= bound, "{}: moved {} for {expected}", x.name, new - old);
+        if (new - old).abs() > 1e-6 {
+            moved += 1;
+        }
+    }
+    assert!(moved >= 5, "{moved} output derivatives follow u_orifice's");
+    let mut terrain = ders.clone();
+    terrain[real::Y_R[2]] = 0.75;
+    let y_r3 = gen::INFO.variables.iter().find(|x| x.slot == real::WHEEL_Y_R[2] && x.ty == VarType::Real).unwrap();
+    assert_eq!(m.output_derivative(y_r3, &out, &ders), Some(0.03));
+    assert_eq!(m.output_derivative(y_r3, &out, &terrain), Some(0.75));
 }
