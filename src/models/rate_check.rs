@@ -4,7 +4,8 @@
 
 use crate::model::{Causality, Experiment, InputSignal, Model, NoLog, Values, VarType};
 
-/// One output: its exact derivative at t_m and its values at t_m + kδ, k = −2 … 2.
+/// One output: its exact derivative at t_m and its values at t_m + kδ, k = −2 … 2 (k = ±1, 0
+/// reached in steps of δ, k = 2 in steps of 2δ: see [`along_trajectory`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Sampled {
     pub name: &'static str,
@@ -32,10 +33,25 @@ impl Sampled {
 
 /// Runs `M` from `values` (start time 0, relative tolerance `rtol`: tight where the outputs
 /// between steps come from an integrator's continuous extension, whose slope differs from the
-/// state's rate by about the tolerance) in steps of at most `h` to t_m − 2δ, then four steps of
-/// δ; `inputs(t, values, ders)` sets the inputs and their derivatives at each communication
-/// point t, after the step that reaches it and before the outputs there are read (as a master
-/// does). Returns every real output sampled at t_m + kδ with its derivative at t_m.
+/// state's rate by about the tolerance) in steps of at most `h` to t_m − 2δ; from there once in
+/// four steps of δ (the samples at t_m − δ … t_m + δ, the derivatives at t_m) and once in two
+/// steps of 2δ (the sample at t_m + 2δ). `inputs(t, values, ders)` sets the inputs and their
+/// derivatives at each communication point t, after the step that reaches it and before the
+/// outputs there are read (as a master does). Returns every real output sampled at t_m + kδ
+/// with its derivative at t_m.
+///
+/// Why the ±2δ difference comes from steps of 2δ: over a step the model sees each input along
+/// its linear extrapolation u + u̇ τ, which misses the input's curvature by ½ ü τ² and jumps back
+/// onto the set value at the next point. The state integrated over a step of length τ therefore
+/// carries an error ∝ τ³, and the central difference over ±δ built from steps of δ one ∝ δ²,
+/// the order of its own truncation error. Differences over ±2δ from the same steps of δ would
+/// carry the same input error as over ±δ (not four times it), so |D(2δ) − D(δ)| would miss it
+/// and the Richardson bound fail where an output responds stiffly to the state (the isolator's
+/// chamber pressure p_1 under a base driven through its inputs, at δ = 0.1 ms: an error of
+/// 0.15 Pa/s against a bound of 0.12). With the difference step equal to the communication step both errors scale as δ²
+/// and the bound holds. The derivatives at t_m are read after the inputs and their derivatives
+/// there are set, so they move along those (a rate taken from the previous step's input
+/// derivatives would be off by O(δ), beyond any such bound).
 pub fn along_trajectory<M: Model>(
     values: &Values,
     inputs: &dyn Fn(f64, &mut Values, &mut [f64]),
@@ -44,35 +60,74 @@ pub fn along_trajectory<M: Model>(
     delta: f64,
     rtol: f64,
 ) -> Vec<Sampled> {
+    along_trajectory_refusing::<M>(values, inputs, t_m, h, delta, rtol, &[])
+}
+
+/// [`along_trajectory`] for a model that refuses the derivatives of the outputs named in
+/// `refused` by design (outputs without a continuous rate): asserts that it refuses exactly
+/// those, and samples the others.
+pub fn along_trajectory_refusing<M: Model>(
+    values: &Values,
+    inputs: &dyn Fn(f64, &mut Values, &mut [f64]),
+    t_m: f64,
+    h: f64,
+    delta: f64,
+    rtol: f64,
+    refused: &[&str],
+) -> Vec<Sampled> {
     let info = M::info();
     let outputs: Vec<_> =
         info.variables.iter().filter(|v| v.ty == VarType::Real && v.causality == Causality::Output).collect();
+    for name in refused {
+        assert!(outputs.iter().any(|v| v.name == *name), "{name} is not a real output");
+    }
     let experiment = Experiment { start_time: 0.0, tolerance: rtol, stop_time: None, resource_dir: None };
     let mut v = values.clone();
     let mut ders = vec![0.0; v.reals.len()];
     inputs(0.0, &mut v, &mut ders);
     let mut m = M::initialize(&v, &experiment, &mut NoLog).expect("initialize");
-    let t0 = t_m - 2.0 * delta;
-    let n = ((t0 / h).ceil() as usize).max(1);
-    let mut points: Vec<f64> = (0..=n).map(|k| t0 * k as f64 / n as f64).collect();
-    points.extend((1..=4).map(|k| t0 + k as f64 * delta));
-    let mut samples: Vec<Sampled> =
-        outputs.iter().map(|var| Sampled { name: var.name, exact: f64::NAN, y: [f64::NAN; 5] }).collect();
-    for (i, w) in points.windows(2).enumerate() {
-        let (t, t_next) = (w[0], w[1]);
-        let signal = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
+    let step = |m: &mut M, v: &mut Values, ders: &mut Vec<f64>, t: f64, t_next: f64| {
+        let signal = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders.clone() };
         m.do_step(t, t_next - t, &v.clone(), &signal, &mut NoLog).expect("step");
         // As a master does: the inputs at the new point, then the outputs there.
-        inputs(t_next, &mut v, &mut ders);
-        m.outputs(&mut v);
-        // t_next = t_m + (2 − k) δ
-        let k = points.len() - 2 - i;
-        if k <= 4 {
-            for (s, var) in samples.iter_mut().zip(&outputs) {
-                s.y[4 - k] = v.reals[var.slot];
-                if k == 2 {
-                    s.exact = m.output_derivative(var, &v, &ders).expect("an output derivative");
-                }
+        inputs(t_next, v, ders);
+        m.outputs(v);
+    };
+    let t0 = t_m - 2.0 * delta;
+    let n = ((t0 / h).ceil() as usize).max(1);
+    for k in 0..n {
+        step(&mut m, &mut v, &mut ders, t0 * k as f64 / n as f64, t0 * (k + 1) as f64 / n as f64);
+    }
+    let mut samples: Vec<Sampled> = outputs
+        .iter()
+        .filter(|var| !refused.contains(&var.name))
+        .map(|var| Sampled {
+            name: var.name,
+            exact: f64::NAN,
+            y: [v.reals[var.slot], f64::NAN, f64::NAN, f64::NAN, f64::NAN],
+        })
+        .collect();
+    let slot = |name: &str| outputs.iter().find(|var| var.name == name).expect("an output");
+    // Steps of 2δ: the sample at t_m + 2δ.
+    let (mut m2, mut v2, mut ders2) = (m.clone(), v.clone(), ders.clone());
+    step(&mut m2, &mut v2, &mut ders2, t0, t_m);
+    step(&mut m2, &mut v2, &mut ders2, t_m, t_m + 2.0 * delta);
+    for s in samples.iter_mut() {
+        s.y[4] = v2.reals[slot(s.name).slot];
+    }
+    // Steps of δ: the samples at t_m − δ, t_m, t_m + δ and the derivatives at t_m.
+    for k in 1..=3 {
+        step(&mut m, &mut v, &mut ders, t0 + (k - 1) as f64 * delta, t0 + k as f64 * delta);
+        for s in samples.iter_mut() {
+            let var = slot(s.name);
+            s.y[k] = v.reals[var.slot];
+            if k == 2 {
+                s.exact = m.output_derivative(var, &v, &ders).expect("an output derivative");
+            }
+        }
+        if k == 2 {
+            for name in refused {
+                assert_eq!(m.output_derivative(slot(name), &v, &ders), None, "{name} is refused by design");
             }
         }
     }

@@ -292,11 +292,21 @@ fn strut_design_outputs_in_the_isolator() {
     assert!(v.booleans[b::STRUT_PRECHARGE_ABOVE_STATIC] && !v.booleans[b::STRUT_STOP_BEYOND_GAS]);
 }
 
-/// Every real output's derivative against a central difference of the outputs along the
-/// simulated trajectory: two steps of `eps` either side of t = 0.83 s of a 1 Hz, 5 cm harmonic
-/// base motion, analytic or fed through the inputs with their derivatives.
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]) at t = 0.83 s of a 1 Hz, 5 cm harmonic base
+/// motion, analytic or fed through the inputs with their derivatives.
+///
+/// δ = 10 µs with the analytic base: at 0.1 ms the compressible strut's V_gas and Q_orifice
+/// exceed the Richardson bound (by up to 35 %; the chamber pressures equalise through the
+/// orifice fast enough that terms beyond δ² count at that step), at 10 µs the δ² term the bound
+/// assumes dominates. The base driven through the inputs: over each step the model sees the
+/// inputs along their linear extrapolation, off by ½ ü τ², and the compressible strut's
+/// pressures follow that error at once; `rate_check` differences over ±2δ from steps of 2δ, so
+/// the error scales as δ² like the differences' truncation and stays inside the bound (the
+/// difference over ±δ then deviates from the exact rate of p_1 by 1.5 % at δ = 10 µs, 1.2·10⁻⁴
+/// at 1 µs: hence 1 µs here; the incompressible strut's outputs agree within 4·10⁻¹⁰).
 fn output_derivatives_match_the_trajectory(spring: i32, fluid: i32, from_inputs: bool) {
-    use crate::model::{Causality, Experiment, VarType};
+    use crate::models::rate_check::{along_trajectory, assert_all};
     use gen::real as r;
     let mut v = values();
     v.integers[gen::integer::SPRING] = spring;
@@ -307,49 +317,16 @@ fn output_derivatives_match_the_trajectory(spring: i32, fluid: i32, from_inputs:
     v.reals[r::EXCITATION_Z] = 0.05;
     v.reals[r::EXCITATION_F] = 1.0;
     let exc = Excitation::Harmonic { z: 0.05, f: 1.0, t_0: 0.0 };
-    let tight = Experiment { tolerance: 1e-12, ..experiment() };
-    let mut m = Isolator::initialize(&v, &tight, &mut Capture::default()).unwrap();
     let set = |t: f64, v: &mut Values, ders: &mut [f64]| {
         let b = exc.at(t);
         (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (b.z, b.v, b.a);
         (ders[r::Z_O], ders[r::V_O], ders[r::A_O]) = (b.v, b.a, exc.jerk(t));
     };
-    let mut ders = vec![0.0; v.reals.len()];
-    let mut step = |m: &mut Isolator, v: &mut Values, t: f64, h: f64| {
-        set(t, v, &mut ders);
-        let inputs = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
-        m.do_step(t, h, &v.clone(), &inputs, &mut Capture::default()).unwrap();
-        m.outputs(v);
-    };
-    let (t_1, eps) = (0.83f64, 1e-6);
-    let mut t = 0.0;
-    while t < t_1 - eps - 1e-12 {
-        // Fine steps at the end: the inputs' linear extrapolation then jumps by nanometres.
-        let h = (t_1 - eps - t).min(if t < t_1 - 0.02 { 0.01 } else { 1e-4 });
-        step(&mut m, &mut v, t, h);
-        t += h;
-    }
-    let outputs: Vec<_> =
-        gen::INFO.variables.iter().filter(|x| x.causality == Causality::Output && x.ty == VarType::Real).collect();
-    let read = |v: &Values| outputs.iter().map(|x| v.reals[x.slot]).collect::<Vec<_>>();
-    // The outputs at t_1 − eps with the inputs set exactly there.
-    let mut unused = vec![0.0; v.reals.len()];
-    set(t, &mut v, &mut unused);
-    m.outputs(&mut v);
-    let before = read(&v);
-    step(&mut m, &mut v, t, eps);
-    // The input derivatives in force: those set at the step's start.
-    let mut now = vec![0.0; v.reals.len()];
-    set(t, &mut v.clone(), &mut now);
-    let exact: Vec<f64> = outputs.iter().map(|x| m.output_derivative(x, &v, &now).unwrap()).collect();
-    step(&mut m, &mut v, t_1, eps);
-    let after = read(&v);
-    for (i, x) in outputs.iter().enumerate() {
-        let fd = (after[i] - before[i]) / (2.0 * eps);
-        let scale = exact[i].abs().max(1e-6 * before[i].abs() / eps);
-        assert!((exact[i] - fd).abs() <= 2e-5 * scale, "{}: exact {} against difference {fd}", x.name, exact[i]);
-    }
-    assert!(exact.iter().filter(|d| d.abs() > 0.1).count() >= 8, "{exact:?}");
+    let delta = if from_inputs { 1e-6 } else { 1e-5 };
+    let samples = along_trajectory::<Isolator>(&v, &set, 0.83, 1e-2, delta, 1e-12);
+    assert_all(&format!("spring {spring}, fluid {fluid}, base from inputs {from_inputs}"), &samples, delta, 1e-6);
+    // The FMU's outputs move: a check that cannot pass on zeros.
+    assert!(samples.iter().filter(|s| s.exact.abs() > 0.1).count() >= 8);
 }
 
 #[test]

@@ -875,81 +875,45 @@ fn a_file_name_is_found_in_the_resources_folder() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Every real output's derivative against a central difference of the outputs along the
-/// simulated trajectory (two steps of `eps` either side of each `t_1`), on the default bump,
-/// with the orifice factors of the hydropneumatic stations driven as inputs with their
-/// derivatives, u_i = 1 + 0.3 sin(3t + i).
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]) at each of `times`, on the default bump, with the
+/// orifice factors of the hydropneumatic stations driven as inputs with their derivatives,
+/// u_i = 1 + 0.3 sin(3t + i). The ride metrics are sampled every 0.5 ms (ride.rs) and have no
+/// continuous derivative: the FMU refuses them by name.
 fn output_derivatives_match_the_trajectory(kinds: [i32; N_STATIONS], fluid: i32, m_fp: f64, times: &[f64]) {
+    // The states between the samples come from the adaptive integrator: its error (about the
+    // tolerance, relative) must stay below the differences' truncation error, 10⁻¹¹ (10⁻⁸
+    // lets ω_h's difference at 0.77 s miss the bound by 3·10⁻⁸ of 2.9 rad/s²).
+    let rtol = 1e-11;
+    use crate::models::rate_check::{along_trajectory_refusing, assert_all};
+    const RIDE: [&str; 6] =
+        ["ride.a_wz", "ride.a_wz_rms", "ride.a_wz_overall", "ride.mtvv_z", "ride.vdv_z", "ride.alpha_we_overall"];
     let mut v = values();
     for (slot, k) in gen::integer::STATION_KIND.iter().zip(kinds) {
         v.integers[*slot] = k;
     }
     v.integers[integer::STRUT_FLUID] = fluid;
     v.reals[real::STRUT_M_FP] = m_fp;
-    let tight = Experiment { tolerance: 1e-8, ..experiment() };
-    let mut m = Vehicle::initialize(&v, &tight, &mut NoLog).unwrap();
-    let u = |t: f64, i: usize| (1.0 + 0.3 * (3.0 * t + i as f64).sin(), 0.9 * (3.0 * t + i as f64).cos());
-    let mut ders = vec![0.0; v.reals.len()];
+    // The compressible struts' pressures at that tolerance take more than the default work
+    // budget over 10 ms.
+    v.integers[integer::SOLVER_MAX_EVALUATIONS] = 1_000_000;
     let set = |t: f64, v: &mut Values, ders: &mut [f64]| {
         for i in 0..N_STATIONS {
-            (v.reals[real::STATION_U_ORIFICE[i]], ders[real::STATION_U_ORIFICE[i]]) = u(t, i);
+            let phase = 3.0 * t + i as f64;
+            (v.reals[real::STATION_U_ORIFICE[i]], ders[real::STATION_U_ORIFICE[i]]) =
+                (1.0 + 0.3 * phase.sin(), 0.9 * phase.cos());
         }
     };
-    // The ride metrics are sampled every 0.5 ms (ride.rs) and have no continuous derivative: the
-    // FMU refuses them by name (checked below).
-    let outputs: Vec<_> = gen::INFO
-        .variables
-        .iter()
-        .filter(|x| x.causality == Causality::Output && x.ty == VarType::Real && !x.name.starts_with("ride."))
-        .collect();
-    let read = |v: &Values| outputs.iter().map(|x| v.reals[x.slot]).collect::<Vec<_>>();
-    let eps = 1e-6;
-    let mut t = 0.0;
+    let delta = DELTA;
     let mut moving = 0;
-    for &t_1 in times {
-        while t < t_1 - 2.0 * eps - 1e-12 {
-            let h = (t_1 - 2.0 * eps - t).min(0.01);
-            set(t, &mut v, &mut ders);
-            let inputs = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
-            m.do_step(t, h, &v.clone(), &inputs, &mut NoLog).unwrap();
-            t += h;
-        }
-        // Three steps of eps: the outputs after the first (the inputs' extrapolation over eps is
-        // exact to 1e-12, where over the steps before it jumped), the derivatives after the
-        // second, the outputs after the third.
-        let mut out = v.clone();
-        let (mut before, mut exact) = (Vec::new(), Vec::new());
-        for k in 0..3 {
-            set(t, &mut v, &mut ders);
-            let inputs = InputSignal { t_c: t, reals: &v.reals.clone(), ders: &ders };
-            m.do_step(t, eps, &v.clone(), &inputs, &mut NoLog).unwrap();
-            t += eps;
-            if k == 0 {
-                m.outputs(&mut out);
-                before = read(&out);
-            }
-            if k == 1 {
-                exact = outputs.iter().map(|x| m.output_derivative(x, &v, &ders).unwrap()).collect();
-                let ride = gen::INFO.variables.iter().filter(|x| x.name.starts_with("ride."));
-                assert!(ride.clone().count() >= 6 && ride.clone().all(|x| m.output_derivative(x, &v, &ders).is_none()));
-            }
-        }
-        m.outputs(&mut out);
-        let after = read(&out);
-        for (i, x) in outputs.iter().enumerate() {
-            let fd = (after[i] - before[i]) / (2.0 * eps);
-            let scale = exact[i].abs().max(1e-6 * before[i].abs() / eps).max(1e-9);
-            assert!(
-                (exact[i] - fd).abs() <= 2e-5 * scale,
-                "t = {t_1}: {}: exact {} against difference {fd}",
-                x.name,
-                exact[i]
-            );
-        }
-        moving = moving.max(exact.iter().filter(|d| d.abs() > 1e-3).count());
+    for &t_m in times {
+        let s = along_trajectory_refusing::<Vehicle>(&v, &set, t_m, 0.01, delta, rtol, &RIDE);
+        assert_all(&format!("t = {t_m}"), &s, delta, 1e-6);
+        moving = moving.max(s.iter().filter(|x| x.exact.abs() > 1e-3).count());
     }
     assert!(moving > 20, "{moving} outputs move");
 }
+const DELTA: f64 = 1e-5;
 
 #[test]
 fn output_derivatives_are_exact_conventional() {
