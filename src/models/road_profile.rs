@@ -13,14 +13,15 @@
 //! profile (random or table) the profile evaluated on a dual number carrying the distance's rate
 //! v ([`crate::physics::scalar`]; the tabulated random profile's and the table's interpolants
 //! are piecewise polynomials, so y″ is that of the interval to the right at a node), for the
-//! bump the semicircle's closed form [`bump_slope_rate`], for the harmonic terrain 0 (its slope
-//! is 0).
+//! bump the semicircle's closed form (−r_B² v / y³,
+//! [`crate::physics::vehicle::terrain::Bump::slope_rates`]), for the harmonic terrain 0 (its
+//! slope is 0).
 
 use crate::model::{state_bytes, Experiment, InputSignal, Log, Model, ModelError, ModelInfo, Values, VarInfo};
 use crate::models::groups;
 use crate::physics::scalar::jet;
 use crate::physics::vehicle::geometry::N_STATIONS;
-use crate::physics::vehicle::terrain::{Bump, PathProfile, RoadInput, Terrain};
+use crate::physics::vehicle::terrain::{PathProfile, RoadInput, Terrain};
 
 /// Generated interface (build.rs from modelDescription/RoadProfile.xml).
 pub mod gen {
@@ -70,19 +71,6 @@ impl RoadProfile {
     }
 }
 
-/// Time rate of the bump's slope under point `i` after travelling `distance` at speed `v` (N18):
-/// the point at x_i = x_o + offset_i − X from the centre sees y = √(r_B² − x_i²) and the slope
-/// along the path dy/dX = x_i / y; with dx_i/dt = −v, d/dt (x_i / y) = −v (y² + x_i²)/y³ =
-/// −r_B² v / y³ on the bump, 0 off it (where the slope is 0).
-pub fn bump_slope_rate(bump: &Bump, i: usize, distance: f64, v: f64) -> f64 {
-    let y = bump.elevations(distance)[i];
-    if y > 0.0 {
-        -bump.r_b * bump.r_b * v / (y * y * y)
-    } else {
-        0.0
-    }
-}
-
 impl RoadProfile {
     /// Time rate of the slope dy_R[i] at distance `x`, speed `v` (see the module).
     fn slope_rate(&self, i: usize, x: f64, v: f64) -> f64 {
@@ -95,7 +83,7 @@ impl RoadProfile {
                     PathProfile::Table(table) => table.eval(s).1.eps,
                 }
             }
-            Terrain::Bump(b) => bump_slope_rate(b, i, x, v),
+            Terrain::Bump(b) => b.slope_rates(x, v)[i],
             // The harmonic's slope is 0; an input terrain is refused at initialization.
             Terrain::Harmonic(_) | Terrain::Input => 0.0,
         }

@@ -87,6 +87,20 @@ impl Bump {
         dy
     }
 
+    /// Time rate of the slope along the path under each wheel at speed `v_x` (1/s; the slope
+    /// dy_Ri/dX = x_i / y_Ri, X the distance travelled): from y_Ri = √(r_B² − x_i²) (N18) and
+    /// ẋ_i = −v_x, d/dt (x_i / y_Ri) = −v_x (y_Ri² + x_i²) / y_Ri³ = −r_B² v_x / y_Ri³ on the
+    /// bump, 0 off it (where the slope is 0; infinite at the edges).
+    pub fn slope_rates(&self, distance: f64, v_x: f64) -> [f64; N_STATIONS] {
+        let mut rate = [0.0; N_STATIONS];
+        for (r, y) in rate.iter_mut().zip(self.elevations(distance)) {
+            if y > 0.0 {
+                *r = -self.r_b * self.r_b * v_x / (y * y * y);
+            }
+        }
+        rate
+    }
+
     /// Distances travelled at which some wheel is at the bump's entry edge, centre or exit
     /// edge (x_i = +r_B, 0, −r_B), ascending.
     pub fn event_distances(&self) -> [f64; 3 * N_STATIONS] {
@@ -422,6 +436,31 @@ mod tests {
         // Half-way up the front face of wheel 3's bump.
         let x3 = 2.5 + (1.695 - 0.362) - 0.1;
         assert!((b.elevations(x3)[2] - (0.2032f64.powi(2) - 0.01).sqrt()).abs() < 1e-12);
+    }
+
+    /// The slope's rate against a central difference of the slope (the elevation's rate at unit
+    /// speed, x_i / y_Ri) over the distance, times the speed: on both faces of the bump, near
+    /// its centre and off it.
+    #[test]
+    fn slope_rates_match_differences_of_the_slope() {
+        let b = Bump::new(0.2032, 2.5, &L).unwrap();
+        let slope = |d: f64| b.elevation_rates(d, 1.0);
+        let (v, h) = (4.17, 1e-6);
+        for d in [2.35, 2.45, 2.5, 2.62, 2.68, 3.9, 4.0] {
+            let (up, down, exact) = (slope(d + h), slope(d - h), b.slope_rates(d, v));
+            for i in 0..N_STATIONS {
+                let fd = (up[i] - down[i]) / (2.0 * h) * v;
+                assert!(
+                    (exact[i] - fd).abs() <= 1e-6 * fd.abs() + 1e-9,
+                    "d = {d}, wheel {}: {} vs {fd}",
+                    i + 1,
+                    exact[i]
+                );
+            }
+        }
+        // Wheel 1 over the centre: the curvature 1/r_B, the slope's rate −v/r_B.
+        assert!((b.slope_rates(2.5, v)[0] + v / 0.2032).abs() < 1e-12);
+        assert_eq!(b.slope_rates(2.0, v), [0.0; N_STATIONS]);
     }
 
     #[test]
