@@ -223,17 +223,22 @@ mod tests {
         format!("parameter {name} = {code} is invalid: valid items {}", items.join(", "))
     }
 
-    /// Every station kind code of the XML gives the physics's own kind for it
-    /// (`StationKind::from_code`); an unknown code is refused naming the station's variable and
-    /// every item as the XML names them.
+    /// Every station kind item of the XML gives the physics's kind of its name; an unknown code
+    /// is refused naming the station's variable and every item as the XML names them.
     #[test]
     fn station_kinds_through_choose_name_every_item() {
         let items = xml_items("StationKind");
         assert_eq!(items.len(), 3);
-        for (code, _) in &items {
+        for (code, name) in &items {
             let mut v = Values::from_start(&INFO);
             v.integers[integer::STATION_KIND[2]] = *code;
-            assert_eq!(kinds_of(&v).unwrap()[2], StationKind::from_code(*code).unwrap());
+            let want = match name.as_str() {
+                "torsion_bar" => StationKind::TorsionBar,
+                "torsion_bar_damper" => StationKind::TorsionBarDamper,
+                "hydropneumatic" => StationKind::Hydropneumatic,
+                other => panic!("an item {other} the glue does not know"),
+            };
+            assert_eq!(kinds_of(&v).unwrap()[2], want);
         }
         for (station, bad) in [(0, 0), (3, 7)] {
             let mut v = Values::from_start(&INFO);

@@ -21,16 +21,6 @@ pub enum StationKind {
 }
 
 impl StationKind {
-    /// The enumeration value of the FMU interface, or `None` outside the enumeration.
-    pub fn from_code(code: i32) -> Option<Self> {
-        match code {
-            1 => Some(StationKind::TorsionBar),
-            2 => Some(StationKind::TorsionBarDamper),
-            3 => Some(StationKind::Hydropneumatic),
-            _ => None,
-        }
-    }
-
     /// The thesis's conventional vehicle: dampers at the first and last stations (Ch. 6.1).
     pub const CONVENTIONAL: [StationKind; 5] = [
         StationKind::TorsionBarDamper,
