@@ -44,10 +44,13 @@ const BOUND: usize = 100_000;
 
 #[test]
 fn ten_thousand_instantiate_free_cycles_do_not_leak() {
-    // The measure itself: a leak of 100 B per cycle is seen and exceeds the bound.
+    // The measure itself: a leak of 100 B per cycle is seen and exceeds the bound. The
+    // allocation goes through `black_box`, which the optimizer must treat as reading it and
+    // letting it escape: without it a release build removes the unused, forgotten allocation
+    // and the self-check reads 0 B.
     let before = heap_in_use();
     for _ in 0..CYCLES {
-        std::mem::forget(vec![0u8; 100]);
+        std::mem::forget(std::hint::black_box(vec![0u8; 100]));
     }
     let leaked = heap_in_use().saturating_sub(before);
     const { assert!(100 * CYCLES > BOUND) };
