@@ -880,11 +880,10 @@ fn a_file_name_is_found_in_the_resources_folder() {
 /// orifice factors of the hydropneumatic stations driven as inputs with their derivatives,
 /// u_i = 1 + 0.3 sin(3t + i). The ride metrics are sampled every 0.5 ms (ride.rs) and have no
 /// continuous derivative: the FMU refuses them by name.
-fn output_derivatives_match_the_trajectory(kinds: [i32; N_STATIONS], fluid: i32, m_fp: f64, times: &[f64]) {
-    // The states between the samples come from the adaptive integrator: its error (about the
-    // tolerance, relative) must stay below the differences' truncation error, 10⁻¹¹ (10⁻⁸
-    // lets ω_h's difference at 0.77 s miss the bound by 3·10⁻⁸ of 2.9 rad/s²).
-    let rtol = 1e-11;
+///
+/// `rtol`: the states between the samples come from the adaptive integrator, whose error (about
+/// the tolerance, relative) must stay below the differences' truncation error.
+fn output_derivatives_match_the_trajectory(kinds: [i32; N_STATIONS], fluid: i32, m_fp: f64, times: &[f64], rtol: f64) {
     use crate::models::rate_check::{along_trajectory_refusing, assert_all};
     const RIDE: [&str; 6] =
         ["ride.a_wz", "ride.a_wz_rms", "ride.a_wz_overall", "ride.mtvv_z", "ride.vdv_z", "ride.alpha_we_overall"];
@@ -894,9 +893,6 @@ fn output_derivatives_match_the_trajectory(kinds: [i32; N_STATIONS], fluid: i32,
     }
     v.integers[integer::STRUT_FLUID] = fluid;
     v.reals[real::STRUT_M_FP] = m_fp;
-    // The compressible struts' pressures at that tolerance take more than the default work
-    // budget over 10 ms.
-    v.integers[integer::SOLVER_MAX_EVALUATIONS] = 1_000_000;
     let set = |t: f64, v: &mut Values, ders: &mut [f64]| {
         for i in 0..N_STATIONS {
             let phase = 3.0 * t + i as f64;
@@ -919,7 +915,10 @@ const DELTA: f64 = 1e-5;
 fn output_derivatives_are_exact_conventional() {
     let k = enums::station_kind::TORSION_BAR_DAMPER;
     let b = enums::station_kind::TORSION_BAR;
-    output_derivatives_match_the_trajectory([k, b, b, b, k], enums::fluid::INCOMPRESSIBLE, 0.0, &[0.31, 0.77, 1.43]);
+    // At 10⁻⁸ the integrator's error lets ω_h's difference at 0.77 s miss the bound (by 2·10⁻⁸
+    // of 2.9 rad/s²); the conventional vehicle's steps are cheap.
+    let times = [0.31, 0.77, 1.43];
+    output_derivatives_match_the_trajectory([k, b, b, b, k], enums::fluid::INCOMPRESSIBLE, 0.0, &times, 1e-11);
 }
 
 #[test]
@@ -929,13 +928,16 @@ fn output_derivatives_are_exact_hydropneumatic_incompressible_with_orifice_comma
         enums::station_kind::TORSION_BAR,
         enums::station_kind::TORSION_BAR_DAMPER,
     );
-    output_derivatives_match_the_trajectory([h, d, b, h, h], enums::fluid::INCOMPRESSIBLE, 2.0, &[0.31, 0.77, 1.43]);
+    let times = [0.31, 0.77, 1.43];
+    output_derivatives_match_the_trajectory([h, d, b, h, h], enums::fluid::INCOMPRESSIBLE, 2.0, &times, 1e-11);
 }
 
 #[test]
 fn output_derivatives_are_exact_hydropneumatic_compressible_with_orifice_commands() {
     let (h, b) = (enums::station_kind::HYDROPNEUMATIC, enums::station_kind::TORSION_BAR);
-    output_derivatives_match_the_trajectory([h, b, b, b, h], enums::fluid::COMPRESSIBLE, 2.0, &[0.31, 0.77, 1.43]);
+    // The compressible struts' pressures at 10⁻¹¹ take a hundred times the work (5 s of test).
+    let times = [0.31, 0.77, 1.43];
+    output_derivatives_match_the_trajectory([h, b, b, b, h], enums::fluid::COMPRESSIBLE, 2.0, &times, 1e-8);
 }
 
 /// Input derivatives set after a step, with no step since, move the output derivatives by the
