@@ -190,46 +190,27 @@ fn unknown_force_extrapolation_code_is_refused_by_name() {
     assert!(e.to_string().contains("F_extrapolation = 3") && e.to_string().contains("linear"), "{e}");
 }
 
-/// One output of the motion.
-type Pick = fn(&Outputs) -> f64;
-
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]) mid-run on each excitation (and the base inputs,
+/// z_o quadratic in t, given with their derivatives), under a force ramp given with its
+/// derivative; and the force's rate reaching the body's jerk exactly, ȧ_p = Ḟ/M.
 #[test]
 fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
-    // Mid-run on each excitation (and the base inputs moving along their derivatives), under a
-    // force ramp given with its derivative: every output's derivative against the central
-    // difference of the closed-form motion over ±0.1 µs.
+    use crate::models::rate_check::{along_trajectory, assert_all, get};
     let (k, m) = (600.0, 500.0);
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        (v.reals[r::F], d[r::F]) = (m * 9.81 + k * t, k);
+        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02 - 0.3 * t + 2.0 * t * t, -0.3 + 4.0 * t, 4.0);
+        (d[r::Z_O], d[r::V_O], d[r::A_O]) = (-0.3 + 4.0 * t, 4.0, 0.0);
+    };
+    let delta = 1e-5;
     for kind in [1, 2, 3, 4] {
         let mut v = values();
         v.integers[gen::integer::EXCITATION_KIND] = kind;
-        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02, -0.3, 4.0);
-        let model = run(&mut v, 7, 0.01, |t| m * 9.81 + k * t, k);
-        // The derivatives in force: those `run` set.
-        let mut ders = vec![0.0; v.reals.len()];
-        ders[r::F] = k;
-        let u = model.inputs_now(&v);
-        let dt = 1e-7;
-        let (p, q) = (model.eval(u, dt), model.eval(u, -dt));
-        let picks: [(&str, Pick); 9] = [
-            ("z_p", |o| o.body.z_p),
-            ("v_p", |o| o.body.v_p),
-            ("a_p", |o| o.a_p),
-            ("z_base", |o| o.base.z),
-            ("v_base", |o| o.base.v),
-            ("a_base", |o| o.base.a),
-            ("s", |o| o.strut.s),
-            ("v", |o| o.strut.v),
-            ("a", |o| o.strut.a),
-        ];
-        for (name, pick) in picks {
-            let var = gen::INFO.variables.iter().find(|x| x.name == name).unwrap();
-            let exact = model.output_derivative(var, &v, &ders).unwrap();
-            let fd = (pick(&p) - pick(&q)) / (2.0 * dt);
-            assert!((exact - fd).abs() < 1e-6 * (1.0 + fd.abs()), "kind {kind} {name}: {exact} vs {fd}");
-        }
-        // The force's rate reaches the body's jerk: ȧ_p = Ḟ/M.
-        let var = gen::INFO.variables.iter().find(|x| x.name == "a_p").unwrap();
-        assert_eq!(model.output_derivative(var, &v, &ders).unwrap(), k / m);
+        let s = along_trajectory::<SprungMass>(&v, &input, 0.07, 0.01, delta, 1e-6);
+        assert_all(&format!("excitation kind {kind}"), &s, delta, 1e-6);
+        assert_eq!(get(&s, "a_p").exact, k / m);
+        assert!(s.iter().filter(|x| x.exact.abs() > 0.1).count() >= 4, "kind {kind}: the outputs move");
     }
 }
 
