@@ -77,7 +77,7 @@ fn base_follows_the_inputs_in_input_mode() {
     assert!((v.reals[r::A] - 3.0).abs() < 1e-12);
     // The time derivative of s is v (central differences of the closed form).
     let var = gen::INFO.variables.iter().find(|x| x.name == "s").unwrap();
-    let ds = m.output_derivative(var, &v).unwrap();
+    let ds = m.output_derivative(var, &v, &vec![0.0; v.reals.len()]).unwrap();
     assert!((ds - v.reals[r::V]).abs() < 1e-6, "{ds}");
 }
 
@@ -126,9 +126,10 @@ fn output_derivatives_at_the_harmonic_start_are_right_sided() {
     let m = SprungMass::initialize(&v, &experiment(), &mut Capture::default()).unwrap();
     let var = |n: &str| gen::INFO.variables.iter().find(|x| x.name == n).unwrap();
     let w = 2.0 * std::f64::consts::PI;
-    let dz = m.output_derivative(var("z_base"), &v).unwrap();
+    let ders = vec![0.0; v.reals.len()];
+    let dz = m.output_derivative(var("z_base"), &v, &ders).unwrap();
     assert!((dz - 0.05 * w).abs() < 1e-6, "{dz}");
-    let dv = m.output_derivative(var("v"), &v).unwrap();
+    let dv = m.output_derivative(var("v"), &v, &ders).unwrap();
     assert!(dv.abs() < 1e-3, "{dv}");
 }
 
@@ -189,43 +190,48 @@ fn unknown_force_extrapolation_code_is_refused_by_name() {
     assert!(e.to_string().contains("F_extrapolation = 3") && e.to_string().contains("linear"), "{e}");
 }
 
-/// One output of the motion.
-type Pick = fn(&Outputs) -> f64;
-
+/// Every real output's derivative against central differences of the output along a simulated
+/// trajectory ([`crate::models::rate_check`]) mid-run on each excitation (and the base inputs,
+/// z_o quadratic in t, given with their derivatives), under a force ramp given with its
+/// derivative; and the force's rate reaching the body's jerk exactly, ȧ_p = Ḟ/M.
 #[test]
 fn output_derivatives_are_exact_and_match_differences_of_the_motion() {
-    // Mid-run on each excitation (and the base inputs moving along their derivatives), under a
-    // force ramp given with its derivative: every output's derivative against the central
-    // difference of the closed-form motion over ±0.1 µs.
+    use crate::models::rate_check::{along_trajectory, assert_all, get};
     let (k, m) = (600.0, 500.0);
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        (v.reals[r::F], d[r::F]) = (m * 9.81 + k * t, k);
+        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02 - 0.3 * t + 2.0 * t * t, -0.3 + 4.0 * t, 4.0);
+        (d[r::Z_O], d[r::V_O], d[r::A_O]) = (-0.3 + 4.0 * t, 4.0, 0.0);
+    };
+    let delta = 1e-5;
     for kind in [1, 2, 3, 4] {
         let mut v = values();
         v.integers[gen::integer::EXCITATION_KIND] = kind;
-        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02, -0.3, 4.0);
-        let model = run(&mut v, 7, 0.01, |t| m * 9.81 + k * t, k);
-        let held = model.held;
-        let u = model.inputs_now(&v);
-        let dt = 1e-7;
-        let (p, q) = (model.eval(u, dt), model.eval(u, -dt));
-        let picks: [(&str, Pick); 9] = [
-            ("z_p", |o| o.body.z_p),
-            ("v_p", |o| o.body.v_p),
-            ("a_p", |o| o.a_p),
-            ("z_base", |o| o.base.z),
-            ("v_base", |o| o.base.v),
-            ("a_base", |o| o.base.a),
-            ("s", |o| o.strut.s),
-            ("v", |o| o.strut.v),
-            ("a", |o| o.strut.a),
-        ];
-        for (name, pick) in picks {
-            let var = gen::INFO.variables.iter().find(|x| x.name == name).unwrap();
-            let exact = model.output_derivative(var, &v).unwrap();
-            let fd = (pick(&p) - pick(&q)) / (2.0 * dt);
-            assert!((exact - fd).abs() < 1e-6 * (1.0 + fd.abs()), "kind {kind} {name}: {exact} vs {fd}");
-        }
-        // The force's rate reaches the body's jerk: ȧ_p = Ḟ/M.
-        let var = gen::INFO.variables.iter().find(|x| x.name == "a_p").unwrap();
-        assert_eq!(model.output_derivative(var, &v).unwrap(), held.der[0] / m);
+        let s = along_trajectory::<SprungMass>(&v, &input, 0.07, 0.01, delta, 1e-6);
+        assert_all(&format!("excitation kind {kind}"), &s, delta, 1e-6);
+        assert_eq!(get(&s, "a_p").exact, k / m);
+        assert!(s.iter().filter(|x| x.exact.abs() > 0.1).count() >= 4, "kind {kind}: the outputs move");
     }
+}
+
+/// An input derivative set after a step, with no step since, moves the output derivatives by
+/// the chain rule: Ḟ changed to −2000 N/s moves ȧ_p by ΔḞ/M and ȧ (= ȧ_o − ȧ_p) by its
+/// negative; the base inputs' jerk changed moves ȧ_base.
+#[test]
+fn output_derivatives_follow_an_input_derivative_set_after_the_step() {
+    use crate::models::rate_check::{assert_follows_input_derivative, run_to};
+    let mut v = values();
+    v.integers[gen::integer::EXCITATION_KIND] = gen::enums::excitation_kind::INPUT;
+    let input = |t: f64, v: &mut Values, d: &mut [f64]| {
+        (v.reals[r::F], d[r::F]) = (500.0 * 9.81 + 600.0 * t, 600.0);
+        (v.reals[r::Z_O], v.reals[r::V_O], v.reals[r::A_O]) = (0.02 - 0.3 * t + 2.0 * t * t, -0.3 + 4.0 * t, 4.0);
+        (d[r::Z_O], d[r::V_O], d[r::A_O]) = (-0.3 + 4.0 * t, 4.0, 0.0);
+    };
+    let (m, v, ders) = run_to::<SprungMass>(&v, &input, 0.07, 0.01, 1e-6);
+    assert_eq!(assert_follows_input_derivative(&m, &v, &ders, r::F, -2000.0, 1.0, 1e-9), 2);
+    assert_eq!(assert_follows_input_derivative(&m, &v, &ders, r::A_O, 7.0, 1e-6, 1e-9), 2);
+    let var = gen::INFO.variables.iter().find(|x| x.name == "a_p").unwrap();
+    let mut changed = ders.clone();
+    changed[r::F] = -2000.0;
+    assert_eq!(m.output_derivative(var, &v, &changed), Some(-2000.0 / 500.0));
 }
