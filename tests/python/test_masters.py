@@ -21,6 +21,7 @@ import zipfile
 import numpy as np
 import pytest
 from conftest import fmu_path
+from hydropneumatic_repro.fmu import Instance
 from systems import run_master
 
 H = 0.005  # communication step, s
@@ -145,6 +146,86 @@ def test_vehicle_rolls_on_the_terrain_its_mode_selects(master, kind, tmp_path):
             assert max_abs_diff(y_R, expected) > 0.01
     if kind == 3:
         assert max(abs(a) for a in r["vehicle::a_h"]) > 0.1  # the hull feels it
+
+
+def communication_points(master: str, steps: int) -> list[tuple[float, float]]:
+    """The (t_k, h_k) of each fmi2DoStep as the master computes them: libcosim counts time in
+    integer nanoseconds and passes t_k = n_k / 1e9 and h_k = t_(k+1) - t_k (libcosim's
+    ``to_double_time_point`` and ``to_double_duration``); ecos adds the step to a double,
+    t_(k+1) = t_k + h."""
+    if master == "libcosim":
+        ns = round(H * 1e9)
+        t = [k * ns / 1e9 for k in range(steps + 1)]
+    else:
+        t = [0.0]
+        for _ in range(steps):
+            t.append(t[-1] + H)
+    return [(t[k], t[k + 1] - t[k] if master == "libcosim" else H) for k in range(steps)]
+
+
+def raised_cosine_harmonic(Y: float, f: float, t_ramp: float, t: np.ndarray) -> np.ndarray:
+    """y_R = Y w(t) sin(2 pi f t) with the envelope w = (1 - cos(pi t / t_ramp)) / 2 for
+    t < t_ramp, 1 after (the model description's terrain.t_ramp, docs/vehicle-model.md; N19: in
+    phase at all wheels, so no delay between them), from rest at t = 0."""
+    w = np.where(t < t_ramp, 0.5 * (1.0 - np.cos(np.pi * np.minimum(t, t_ramp) / t_ramp)), 1.0)
+    return Y * w * np.sin(2.0 * np.pi * f * t)
+
+
+def test_vehicle_harmonic_terrain_rises_over_t_ramp_as_the_closed_form_and_as_in_fmpy(master, tmp_path):
+    """terrain.kind = harmonic (3) with the raised-cosine rise terrain.t_ramp, all set through the
+    master: every wheel's terrain output follows Y w(t) sin(2 pi f t) at the time the FMU reaches
+    (t_k + h_k), in phase at all wheels, to 8 units in the last place of Y; and the whole
+    response equals fmpy's (the package's fmpy host) bit for bit when fmpy steps at the master's
+    communication points. Those are not k h: of the 300, libcosim's differ from k h at 35 and
+    ecos's at 287 in the last bits, and stepping fmpy at k h instead changes the outputs by up to
+    1e-16 m (libcosim) and 2e-15 m (ecos)."""
+    Y, f, t_ramp = 0.03, 1.5, 0.8
+    wheels = [f"wheel[{i}].y_R" for i in range(1, 6)]
+    hull = ["y_h", "v_h", "a_h", "phi_h", "omega_h"] + [f"wheel[{i}].y" for i in range(1, 6)]
+    params = {"terrain.Y": Y, "terrain.f": f, "terrain.t_ramp": t_ramp}
+    r = run(
+        master,
+        {
+            "models": {"vehicle": fmu_path("TrackedVehicle")},
+            "integers": {"vehicle::terrain.kind": 3},
+            "reals": {f"vehicle::{k}": v for k, v in params.items()},
+            "observe": [f"vehicle::{n}" for n in wheels + hull],
+        },
+        tmp_path,
+    )
+    points = communication_points(master, STEPS)
+    t_fmu = np.array([t + h for t, h in points])  # where the FMU's step ends: t_k + h_k
+    # the master reports that time: ecos its own double, libcosim as nanoseconds (x 1e-9 here)
+    if master == "ecos":
+        assert r["time"] == t_fmu.tolist()
+    assert np.max(np.abs(np.array(r["time"]) - t_fmu)) < 1e-15
+    expected = raised_cosine_harmonic(Y, f, t_ramp, t_fmu)
+    for name in wheels:
+        # 8 units in the last place of Y (2.8e-17 m): the two evaluations round differently
+        assert np.max(np.abs(np.array(r[f"vehicle::{name}"]) - expected)) < 8 * np.spacing(Y), name
+    # The envelope does shape the run: over its first tenth the terrain stays within w(0.08 s)
+    # = 2.4 % of Y, where the plain sine reaches 68 % of it; after t_ramp it is the plain sine.
+    y_1 = np.array(r["vehicle::wheel[1].y_R"])
+    early, late = t_fmu <= 0.1 * t_ramp, t_fmu >= t_ramp
+    assert np.max(np.abs(y_1[early])) < 0.025 * Y
+    assert np.max(np.abs(Y * np.sin(2 * np.pi * f * t_fmu[early]))) > 0.6 * Y
+    assert np.max(np.abs(y_1[late] - Y * np.sin(2 * np.pi * f * t_fmu[late]))) < 8 * np.spacing(Y)
+    assert np.max(np.abs(y_1[late])) > 0.99 * Y
+    assert max(abs(a) for a in r["vehicle::a_h"]) > 0.1  # the hull feels it
+
+    inst = Instance(fmu_path("TrackedVehicle"), "vehicle")
+    try:
+        inst.start({"terrain.kind": 3} | params)
+        host = {n: [] for n in wheels + hull}
+        for t, h in points:
+            inst.step(t, h)
+            for n, v in inst.get(wheels + hull).items():
+                host[n].append(v)
+    finally:
+        inst.free()
+    for n in wheels + hull:
+        got, want = np.array(r[f"vehicle::{n}"]), np.array(host[n])
+        assert got.tobytes() == want.tobytes(), (n, np.max(np.abs(got - want)))
 
 
 @pytest.mark.parametrize("fluid", [1, 2], ids=["incompressible", "compressible"])
