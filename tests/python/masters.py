@@ -20,12 +20,21 @@ transfers that many more times at each communication point.
 Result: ``{"time": [...], "inst::var": [...], ...}`` (keys as given), one sample after each
 step. A SPEC of the form ``{"runs": [spec, ...]}`` runs each in turn (one process start per
 master) and gives ``{"runs": [result, ...]}``, a failed run as ``{"error": message}``.
+
+Each run gets a temporary directory of its own as ``TMPDIR``, removed after it (see
+:func:`private_tmpdir`): ecos (ecospy 0.7.2) unpacks an SSP file into
+``$TMPDIR/ecos_ssp_<uuid>`` and leaves it there, even after ``ecos_simulation_destroy``.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
+import shutil
 import sys
+import tempfile
+from collections.abc import Iterator
 
 
 def split(key: str) -> tuple[str, str]:
@@ -33,6 +42,27 @@ def split(key: str) -> tuple[str, str]:
     if not sep:
         instance, _, variable = key.partition(".")
     return instance, variable
+
+
+@contextlib.contextmanager
+def private_tmpdir() -> Iterator[str]:
+    """A fresh directory (under the process's temporary directory) made ``TMPDIR`` for the
+    duration, then removed with what the master left in it. ecos and libcosim find their
+    temporary directory through ``std::filesystem::temp_directory_path`` (``TMPDIR`` first),
+    read when they unpack: ecos its ``ecos_ssp_<uuid>`` (the SSP file, never removed) and
+    ``ecos_<model>_<uuid>`` (each FMU, removed when the simulation is freed), libcosim its
+    ``libcosim_<uuid>`` (removed when the execution is freed)."""
+    d = tempfile.mkdtemp(prefix="master-run-")
+    old = os.environ.get("TMPDIR")
+    os.environ["TMPDIR"] = d
+    try:
+        yield d
+    finally:
+        if old is None:
+            del os.environ["TMPDIR"]
+        else:
+            os.environ["TMPDIR"] = old
+        shutil.rmtree(d, ignore_errors=True)
 
 
 def run_libcosim(spec: dict) -> dict:
@@ -104,32 +134,34 @@ def run_ecos(spec: dict) -> dict:
     params = {ident(k): int(v) for k, v in spec.get("integers", {}).items()}
     params |= {ident(k): float(v) for k, v in spec.get("reals", {}).items()}
     params |= {ident(k): str(v) for k, v in spec.get("strings", {}).items()}
-    if "ssp" in spec:
-        sim = EcosSimulation(step_size=spec["step"], ssp_path=spec["ssp"])
-        setters = {int: sim.set_integer, float: sim.set_real, str: sim.set_string}
-        for key, value in params.items():
-            setters[type(value)](key, value)
-        # ecos applies the SSD's parameter sets of the name given here (xtask names them all so),
-        # over the values set before.
-        sim.init(parameter_set="default")
-    else:
-        structure = EcosSimulationStructure()
-        for name, path in spec["models"].items():
-            structure.add_model(name, path)
-        for src, dst in spec.get("connections", []):
-            structure.make_real_connection(ident(src), ident(dst))
-        structure.add_parameter_set("spec", params)
-        sim = EcosSimulation(structure=structure, step_size=spec["step"])
-        sim.init(parameter_set="spec")
-    out: dict = {"time": []} | {key: [] for key in spec["observe"] + spec.get("observe_booleans", [])}
-    for _ in range(spec["steps"]):
-        sim.step()
-        out["time"].append(sim.get_time())
-        for key in spec["observe"]:
-            out[key].append(sim.get_real(ident(key)))
-        for key in spec.get("observe_booleans", []):
-            out[key].append(bool(sim.get_bool(ident(key))))
-    sim.terminate()
+    with contextlib.ExitStack() as stack:
+        # freed (ecos_simulation_destroy) on the way out, failed runs too: the FMUs' folders go
+        if "ssp" in spec:
+            sim = stack.enter_context(EcosSimulation(step_size=spec["step"], ssp_path=spec["ssp"]))
+            setters = {int: sim.set_integer, float: sim.set_real, str: sim.set_string}
+            for key, value in params.items():
+                setters[type(value)](key, value)
+            # ecos applies the SSD's parameter sets of the name given here (xtask names them all
+            # so), over the values set before.
+            sim.init(parameter_set="default")
+        else:
+            structure = stack.enter_context(EcosSimulationStructure())
+            for name, path in spec["models"].items():
+                structure.add_model(name, path)
+            for src, dst in spec.get("connections", []):
+                structure.make_real_connection(ident(src), ident(dst))
+            structure.add_parameter_set("spec", params)
+            sim = stack.enter_context(EcosSimulation(structure=structure, step_size=spec["step"]))
+            sim.init(parameter_set="spec")
+        out: dict = {"time": []} | {key: [] for key in spec["observe"] + spec.get("observe_booleans", [])}
+        for _ in range(spec["steps"]):
+            sim.step()
+            out["time"].append(sim.get_time())
+            for key in spec["observe"]:
+                out[key].append(sim.get_real(ident(key)))
+            for key in spec.get("observe_booleans", []):
+                out[key].append(bool(sim.get_bool(ident(key))))
+        sim.terminate()
     return out
 
 
@@ -139,11 +171,21 @@ def run_fmpy(spec: dict) -> dict:
     return run_ssp(spec)
 
 
+def isolated(run, spec: dict) -> dict:
+    """``run(spec)`` in a :func:`private_tmpdir`, removed after the run; with ``"list_temporary":
+    true`` in the spec the result names what the run left there (``"temporary"``)."""
+    with private_tmpdir() as d:
+        result = run(spec)
+        if spec.get("list_temporary"):
+            result["temporary"] = sorted(os.listdir(d))
+        return result
+
+
 def attempt(run, spec: dict) -> dict:
     """One run of a list: a run the FMUs refuse (a diverging coupling drives an input out of its
     range) is reported as ``{"error": message}`` and the others go on."""
     try:
-        return run(spec)
+        return isolated(run, spec)
     except Exception as e:  # noqa: BLE001 (the master's own error types differ)
         return {"error": f"{type(e).__name__}: {e}"}
 
@@ -153,7 +195,7 @@ if __name__ == "__main__":
     with open(spec_path) as f:
         spec = json.load(f)
     run = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}[master]
-    result = {"runs": [attempt(run, r) for r in spec["runs"]]} if "runs" in spec else run(spec)
+    result = {"runs": [attempt(run, r) for r in spec["runs"]]} if "runs" in spec else isolated(run, spec)
     # A file, not stdout: the masters write their own log lines there.
     with open(result_path, "w") as f:
         json.dump(result, f)

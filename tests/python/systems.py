@@ -4,6 +4,7 @@ engines started together (each keeps a core busy)."""
 from __future__ import annotations
 
 import json
+import os
 import pathlib
 import subprocess
 import sys
@@ -15,12 +16,22 @@ MASTERS = pathlib.Path(__file__).with_name("masters.py")
 ENGINES = ("libcosim", "ecos", "fmpy")
 
 
+def child_tmpdir(engine: str, tmp_path: pathlib.Path, tag: str = "") -> pathlib.Path:
+    """The ``TMPDIR`` of the child process :func:`start` runs ``engine`` in: under pytest's
+    temporary directory, so that whatever a master leaves there (``masters.py`` removes what a
+    run creates) does not accumulate in the system's."""
+    return tmp_path / f"{engine}{tag}.tmp"
+
+
 def start(engine: str, spec: dict, tmp_path: pathlib.Path, tag: str = "") -> tuple[subprocess.Popen, pathlib.Path]:
     """Start ``masters.py`` on ``spec`` in a child process; its result file."""
     spec_file, result_file = tmp_path / f"{engine}{tag}.json", tmp_path / f"{engine}{tag}.result.json"
     spec_file.write_text(json.dumps(spec))
+    tmp = child_tmpdir(engine, tmp_path, tag)
+    tmp.mkdir(exist_ok=True)
+    env = dict(os.environ, TMPDIR=str(tmp))
     cmd = [sys.executable, str(MASTERS), engine, str(spec_file), str(result_file)]
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True), result_file
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env), result_file
 
 
 def finish(engine: str, started: tuple[subprocess.Popen, pathlib.Path], timeout: float = 900) -> dict:

@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 from conftest import fmu_path
 from hydropneumatic_repro.fmu import Instance
-from systems import run_master
+from systems import child_tmpdir, finish, run_master, start
 
 H = 0.005  # communication step, s
 STEPS = 300  # 1.5 s
@@ -398,3 +398,29 @@ def test_strut_validity_flag_reads_back_through_the_master(master, side, tmp_pat
     )
     assert r[flags[0]] == [side > 0] * 20
     assert r[flags[1]] == [False] * 20
+
+
+@pytest.mark.parametrize(
+    "engine,system",
+    [("libcosim", "ssp"), ("ecos", "ssp"), ("fmpy", "ssp"), ("libcosim", "fmus"), ("ecos", "fmus")],
+)
+def test_a_master_run_leaves_no_temporary_directory_behind(engine, system, tmp_path, request):
+    """A run of StrutIsolator (the SSP file, or its two FMUs coupled by the spec) in a child
+    process whose TMPDIR is a fresh directory: the master unpacks into the run's own directory
+    there (ecos's SSP folder ecos_ssp_<uuid>, which ecos itself never removes, is among what the
+    run left), and after the run nothing is left, of any master."""
+    if engine == "ecos":
+        request.getfixturevalue("ecos_ready")
+    spec: dict = {"step": H, "steps": 20, "observe": ["mass.z_p"], "list_temporary": True}
+    if system == "ssp":
+        spec["ssp"] = str(fmu_path("HydropneumaticStrut").with_name("StrutIsolator.ssp"))
+    else:
+        spec["models"] = {"strut": str(fmu_path("HydropneumaticStrut")), "mass": str(fmu_path("SprungMass"))}
+        spec["reals"] = {"strut::F_static": 500.0 * 9.81, "mass::M": 500.0}  # the SSD's bindings
+        spec["connections"] = [[f"mass::{y}", f"strut::{y}"] for y in ("s", "v", "a")]
+        spec["connections"] += [["strut::strut.F", "mass::F"]]
+    r = finish(engine, start(engine, spec, tmp_path))
+    assert max(abs(z) for z in r["mass.z_p"]) > 0  # the system ran
+    if (engine, system) == ("ecos", "ssp"):
+        assert any(name.startswith("ecos_ssp_") for name in r["temporary"]), r["temporary"]
+    assert list(child_tmpdir(engine, tmp_path).iterdir()) == []

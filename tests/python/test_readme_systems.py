@@ -34,7 +34,15 @@ def run_snippet(system: str, engine: str, ssp: str, tmp_path: pathlib.Path, requ
     if engine == "ecos":
         request.getfixturevalue("ecos_ready")
     (tmp_path / f"{ssp}.ssp").symlink_to(ssp_path(ssp))
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]))
+    # The snippets run as a user's would, so ecos leaves its SSP folder in the temporary
+    # directory (README): here one under pytest's, not the system's.
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    env = dict(
+        os.environ,
+        PYTHONPATH=os.pathsep.join([str(PACKAGE), os.environ.get("PYTHONPATH", "")]),
+        TMPDIR=str(tmp),
+    )
     p = subprocess.run(
         [sys.executable, "-c", snippet(system, engine)],
         cwd=tmp_path,
