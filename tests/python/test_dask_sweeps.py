@@ -74,10 +74,38 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+def stop_cluster(address: str, procs: list[subprocess.Popen], grace: float = 10.0) -> None:
+    """Stop a cluster of `dask scheduler` and `dask worker --no-nanny` processes as Dask's client
+    does (``Client.shutdown``: the scheduler closes every worker, then itself) and wait for the
+    processes to end; one still running after ``grace`` seconds is terminated, then killed.
+
+    Not SIGTERM to every process at once: the `dask worker` command closes only nannies on a
+    signal, and without one it leaves its worker to the cancellation of the event loop's tasks.
+    When the scheduler, signalled too, tells the worker to close at the same moment, that close is
+    cancelled half-way and a task of it never ends: the process hung until killed after the
+    wait (10 s, in one teardown out of three or so)."""
+    if procs and procs[0].poll() is None:  # the scheduler is the first process
+        with contextlib.suppress(OSError, TimeoutError):
+            with Client(address, timeout=grace) as c:
+                c.shutdown()
+    deadline = time.monotonic() + grace
+    for p in procs:
+        try:
+            p.wait(timeout=max(deadline - time.monotonic(), 0.1))
+        except subprocess.TimeoutExpired:
+            p.terminate()
+            try:
+                p.wait(timeout=grace)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+
+
 @contextlib.contextmanager
 def dask_cluster(tmp_path: Path):
     """A `dask scheduler` and two `dask worker` processes (no nanny: killing a worker's process
-    kills the worker) on loopback; yields (address, {worker pid: process}); all stopped after."""
+    kills the worker) on loopback, their scratch space under ``tmp_path``; yields (address,
+    {worker pid: process}); all stopped after (:func:`stop_cluster`)."""
     port = free_port()
     address = f"tcp://127.0.0.1:{port}"
     env = {
@@ -103,7 +131,8 @@ def dask_cluster(tmp_path: Path):
         for k in range(2):
             w = start(
                 [DASK, "worker", address, "--nthreads", "1", "--no-nanny"]
-                + ["--host", "127.0.0.1", "--name", f"w{k}", "--no-dashboard"],
+                + ["--host", "127.0.0.1", "--name", f"w{k}", "--no-dashboard"]
+                + ["--local-directory", str(tmp_path / f"worker{k}")],
                 f"worker{k}",
             )
             workers[w.pid] = w
@@ -112,15 +141,7 @@ def dask_cluster(tmp_path: Path):
         yield address, workers
     finally:
         parallel.disconnect(address)  # the package's client of this scheduler
-        for p in reversed(procs):
-            if p.poll() is None:
-                p.terminate()
-        for p in procs:
-            try:
-                p.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+        stop_cluster(address, procs)
         for log in logs:
             log.close()
 
