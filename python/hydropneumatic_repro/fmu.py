@@ -1,8 +1,9 @@
 """Thin, fast access to our co-simulation FMUs through fmpy.
 
 An :class:`FmuModel` is the extracted FMU and its parsed modelDescription, made once per process
-and path (:func:`load`). An :class:`Instance` is one ``fmpy.fmi2.FMU2Slave``, instantiated once and
-reused for any number of runs: each :meth:`Instance.start` after the first calls ``fmi2Reset``.
+and path (:func:`load`) and deleted when the process exits. An :class:`Instance` is one
+``fmpy.fmi2.FMU2Slave``, instantiated once and reused for any number of runs: each
+:meth:`Instance.start` after the first calls ``fmi2Reset``.
 Parameters are set by FMU variable name; enumerations accept their item names
 (``spring="linear"``). Log messages are collected per run instead of printed, and a failed FMI
 call raises :class:`SimulationError` carrying them.
@@ -10,7 +11,9 @@ call raises :class:`SimulationError` carrying them.
 
 from __future__ import annotations
 
+import atexit
 import hashlib
+import multiprocessing.util
 import os
 import shutil
 import threading
@@ -117,6 +120,9 @@ class FmuModel:
         self.identifier: str = self.md.coSimulation.modelIdentifier
         self.model_name: str = self.md.modelName
         self.digest = hashlib.sha256(self.path.read_bytes()).hexdigest()
+        #: The process that extracted the FMU: the one to delete it (a forked child inherits
+        #: the parent's models and must leave them).
+        self.owner = os.getpid()
         self.unzipdir = extract(str(self.path))
         self.enums: dict[str, dict[str, int]] = {}
         for td in self.md.typeDefinitions:
@@ -176,12 +182,38 @@ _MODELS: dict[Path, FmuModel] = {}
 _LOAD_LOCK = threading.Lock()
 
 
+_EXIT_HOOK_PID: int | None = None
+
+
+def remove_extracted() -> None:
+    """Delete the extracted copy of every FMU this process loaded (run when it exits)."""
+    with _LOAD_LOCK:
+        mine = [k for k, m in _MODELS.items() if m.owner == os.getpid()]
+        models = [_MODELS.pop(k) for k in mine]
+    for m in models:
+        m.cleanup()
+
+
+def _remove_at_exit() -> None:
+    """Have :func:`remove_extracted` run when this process exits: through ``atexit`` in a main
+    process, and through multiprocessing's own exit function in its children (a Dask
+    LocalCluster's workers), which leave by ``os._exit`` and skip ``atexit``. Without it every
+    process that runs an FMU leaves a copy (2 MB for the isolator) in the temporary directory."""
+    global _EXIT_HOOK_PID
+    if _EXIT_HOOK_PID != os.getpid():
+        _EXIT_HOOK_PID = os.getpid()
+        atexit.register(remove_extracted)
+        multiprocessing.util.Finalize(None, remove_extracted, exitpriority=0)
+
+
 def load(path: str | os.PathLike) -> FmuModel:
-    """The process-wide :class:`FmuModel` for ``path`` (extracted on first use)."""
+    """The process-wide :class:`FmuModel` for ``path`` (extracted on first use, deleted when the
+    process exits)."""
     key = Path(path).resolve()
     with _LOAD_LOCK:  # worker threads must not extract the same FMU twice
         m = _MODELS.get(key)
         if m is None:
+            _remove_at_exit()
             m = FmuModel(key)
             _MODELS[key] = m
     return m

@@ -108,9 +108,12 @@ def dask_cluster(tmp_path: Path):
     {worker pid: process}); all stopped after (:func:`stop_cluster`)."""
     port = free_port()
     address = f"tcp://127.0.0.1:{port}"
+    # Temporary files under tmp_path too: a worker killed by the test leaves its extracted FMU.
+    (tmp_path / "tmp").mkdir(exist_ok=True)
     env = {
         **os.environ,
         "PYTHONPATH": os.pathsep.join([PYTHON_DIR, os.environ.get("PYTHONPATH", "")]),
+        "TMPDIR": str(tmp_path / "tmp"),
     }
     procs = []
     logs = []

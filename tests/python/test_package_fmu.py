@@ -1,7 +1,9 @@
 """The reproduction package driving the packaged isolator FMU: against an independent SciPy model,
 instance reuse, parallel sweeps, the result cache and the steady-state criterion."""
 
+import os
 import pathlib
+import subprocess
 import sys
 
 import numpy as np
@@ -144,3 +146,46 @@ def test_escaped_percent_signs_arrive_as_written(iso_path):
     inst.log(None, b"repro", 1, b"logStatusWarning", b"gas volume below 5%% of static")
     inst.free()
     assert inst.messages == ["[Warning] logStatusWarning: gas volume below 5% of static"]
+
+
+RUN_IN_CHILD = """
+import multiprocessing, os, sys, tempfile
+from hydropneumatic_repro import fmu
+
+
+def run(path):
+    inst = fmu.Instance(path)
+    inst.start()
+    inst.step(0.0, 1e-3)
+    # while the FMU is loaded, its extracted copy is in the temporary directory
+    print("during:", sorted(os.listdir(tempfile.gettempdir())), flush=True)
+
+
+if __name__ == "__main__":
+    if sys.argv[2] == "spawned":
+        p = multiprocessing.get_context("spawn").Process(target=run, args=(sys.argv[1],))
+        p.start()
+        p.join()
+        sys.exit(p.exitcode)
+    run(sys.argv[1])
+"""
+
+
+@pytest.mark.parametrize("how", ["main", "spawned"])
+def test_a_process_that_runs_an_fmu_leaves_no_extracted_copy_behind(iso_path, tmp_path, how):
+    """A Python process that runs the FMU through the package (``main``), or a multiprocessing
+    child that does (``spawned``, as a Dask LocalCluster's workers do), deletes the FMU's
+    extracted copy when it exits: the temporary directory it ran with is empty after."""
+    script, tmp = tmp_path / "child.py", tmp_path / "tmp"
+    script.write_text(RUN_IN_CHILD)
+    tmp.mkdir()
+    p = subprocess.run(
+        [sys.executable, str(script), str(iso_path), how],
+        env=dict(os.environ, TMPDIR=str(tmp)),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    assert "during: ['tmp" in p.stdout, p.stdout  # fmpy extracted it there
+    assert list(tmp.iterdir()) == []
