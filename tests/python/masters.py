@@ -48,8 +48,8 @@ def split(key: str) -> tuple[str, str]:
 def private_tmpdir() -> Iterator[str]:
     """A fresh directory (under the process's temporary directory) made ``TMPDIR`` for the
     duration, then removed with what the master left in it. ecos and libcosim find their
-    temporary directory through ``std::filesystem::temp_directory_path`` (``TMPDIR`` first),
-    read when they unpack: ecos its ``ecos_ssp_<uuid>`` (the SSP file, never removed) and
+    temporary directory through ``temp_directory_path`` (``std::filesystem``'s, and boost's in
+    libcosim: ``TMPDIR`` first), read when they unpack: ecos its ``ecos_ssp_<uuid>`` (the SSP file, never removed) and
     ``ecos_<model>_<uuid>`` (each FMU, removed when the simulation is freed), libcosim its
     ``libcosim_<uuid>`` (removed when the execution is freed)."""
     d = tempfile.mkdtemp(prefix="master-run-")

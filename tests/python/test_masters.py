@@ -4,6 +4,8 @@ DNV's libcosim (``libcosimpy``) and ecos (``ecospy``). Each run is a child proce
 parameter: neither master imports FMI Enumeration variables) is set through the master, and the
 response must change as that mode says: the isolator takes its base motion from another model
 through its inputs, the vehicle rolls on harmonic terrain, the strut's floating piston decouples with compressible oil.
+The vehicle's harmonic terrain with its raised-cosine rise is checked against the closed form and
+against fmpy bit for bit, and no run of a master leaves a temporary directory behind.
 """
 
 from __future__ import annotations
