@@ -16,6 +16,8 @@ mod test;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::{Command, ExitCode};
+use std::sync::OnceLock;
+use std::time::Instant;
 
 #[derive(Parser)]
 #[command(name = "cargo xtask", about = "Build, package and test the hydropneumatic FMUs")]
@@ -48,7 +50,11 @@ enum Task {
 /// Failure of a task, with the message to print.
 pub type Result<T = ()> = std::result::Result<T, String>;
 
+/// When the task started (the time shown on each progress line).
+static START: OnceLock<Instant> = OnceLock::new();
+
 fn main() -> ExitCode {
+    START.get_or_init(Instant::now);
     let cli = Cli::parse();
     let outcome = match cli.command {
         Task::Dist => dist::run().map(|_| ()),
@@ -85,9 +91,11 @@ pub fn target_dir() -> PathBuf {
     }
 }
 
-/// Print a progress line.
+/// Print a progress line, with the minutes and seconds since the task started (a CI log then
+/// shows what each phase took).
 pub fn step(message: &str) {
-    println!("==> {message}");
+    let t = START.get_or_init(Instant::now).elapsed().as_secs();
+    println!("==> [{:02}:{:02}] {message}", t / 60, t % 60);
 }
 
 /// Run `cmd` in the workspace root, echoing it; an error names the command and its exit status.
