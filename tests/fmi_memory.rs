@@ -1,4 +1,4 @@
-//! 10,000 instantiate/free cycles with FMU states do not grow the heap (its own test
+//! 2,000 instantiate/free cycles with FMU states do not grow the heap (its own test
 //! executable, so no other test allocates meanwhile). The heap in use is glibc's own count
 //! (`mallinfo2`), which sees the loaded library's allocations as well as ours, to the byte.
 
@@ -38,12 +38,14 @@ fn heap_in_use() -> usize {
     m.uordblks + m.hblkhd
 }
 
-const CYCLES: usize = 10_000;
-/// A leak of 100 B per cycle is 1 MB over the run: ten times this bound.
-const BOUND: usize = 100_000;
+/// Enough for a leak of 10 B per cycle to exceed the bound (the heap of a clean run moves by a few
+/// kB at most, once: the vehicle's 4 kB); 10,000 cycles took 21 s of the test run for nothing more.
+const CYCLES: usize = 2_000;
+/// A leak of 100 B per cycle is 200 kB over the run: ten times this bound.
+const BOUND: usize = 20_000;
 
 #[test]
-fn ten_thousand_instantiate_free_cycles_do_not_leak() {
+fn instantiate_free_cycles_do_not_leak() {
     // The measure itself: a leak of 100 B per cycle is seen and exceeds the bound. The
     // allocation goes through `black_box`, which the optimizer must treat as reading it and
     // letting it escape: without it a release build removes the unused, forgotten allocation

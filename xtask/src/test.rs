@@ -163,9 +163,10 @@ fn venv_to(log: Option<&Path>) -> Result<PathBuf> {
             "--disable-pip-version-check",
             "--progress-bar",
             if log.is_some() { "off" } else { "on" },
-            // No bytecode for all of numpy, scipy, pandas, matplotlib, dask… at install (18 of the
-            // 30 CPU-seconds of the install): Python compiles, once, just the modules imported.
-            "--no-compile",
+            // pip compiles the bytecode at install (18 of its 30 CPU-seconds), and that stays:
+            // with PYTHONDONTWRITEBYTECODE set, as on CI machines, Python would otherwise compile
+            // numpy, pandas, scipy, distributed … from source in every process, every run
+            // (`--no-compile` cost the test run 200 CPU-seconds).
             "-r",
             REQUIREMENTS,
         ]),
