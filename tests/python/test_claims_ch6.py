@@ -80,12 +80,12 @@ def assert_larger_bump_larger_peak(ch6: dict, key: str, v_x: float) -> None:
 def test_C6_1_hull_bounce_transmissibility_lower_in_1_2_Hz_except_small_amplitude_equilibrium_not_lower_above_7_5_Hz(
     ch6,
 ):
-    """C6.1 "considerably lower in 1-2 Hz" reproduced in three readings (-29 %, -23 %, -48 %);
-    departs from C6.1 with the equilibrium sizing at Y = 0.025 m (4.75 vs 4.84 at 1.8 Hz, -2 %: the
+    """C6.1 "considerably lower in 1-2 Hz" reproduced in three readings (-28 %, -23 %, -48 %);
+    departs from C6.1 with the equilibrium sizing at Y = 0.025 m (4.74 vs 4.84 at 1.8 Hz, -2 %: the
     exactly sized strut is stiffer than the bar it replaces). With the equilibrium sizing at
-    0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.79 vs 6.32 at 2.1 Hz, both on the
+    0.05 m the HP resonance moves out of the band, to 2.4 Hz (5.99 vs 6.04 at 2.1 Hz, both on the
     stops). "Lower above 7.5 Hz" departs from C6.1 in every reading: near the road-wheel resonances
-    the HP vehicle is lower at only 13-52 % of the grid points (0-64 % of the periodic ones)."""
+    the HP vehicle is lower at only 18-59 % of the grid points (0-67 % of the periodic ones)."""
     v = C6.freq_readings(ch6["sweeps"], C6.C6_1)
     thesis(v[0], "NN")
     thesis(v[1], "YN")
@@ -134,10 +134,11 @@ def test_C6_3_peak_pitch_transmissibility_0_3_to_1_4_rad_per_m_not_0_2_and_1_9(c
 
 
 def test_C6_4_pitch_acceleration_near_wheel_resonance_HP_equal_to_conventional_within_the_aperiodic_margin(ch6):
-    """Departs from C6.4 in all four readings: the HP peak in 9-14 Hz is 948 / 655 (equilibrium) and
-    941 / 598 (thesis_A5) rad/s^2/m against the conventional's 937 / 602 (Y = 0.025 / 0.05 m),
-    -1 % to +9 %: the peaks are envelopes of aperiodic responses with the middle stations' arms on
-    their stops (N20), equal within their 10 % uncertainty, not larger."""
+    """Departs from C6.4 in all four readings: the HP peak in 9-14 Hz is 791 / 606 (equilibrium) and
+    926 / 610 (thesis_A5) rad/s^2/m against the conventional's 937 / 602 (Y = 0.025 / 0.05 m),
+    -16 % to +1 %: the peaks are envelopes of aperiodic responses with the middle stations' arms on
+    their stops (N20), equal within their 10 % uncertainty in three readings and lower with the
+    equilibrium sizing at 0.025 m; larger in none."""
     v = C6.freq_readings(ch6["sweeps"], C6.C6_4)
     thesis(v[0], "N")
     thesis(v[1], "N")
@@ -150,11 +151,11 @@ def test_C6_4_pitch_acceleration_near_wheel_resonance_HP_equal_to_conventional_w
 
 def test_C6_5_wheel_resonances_in_9_14_Hz_eliminated_at_wheels_1_and_5_wheel_3_hull_peak_stays(ch6):
     """C6.5 reproduced for the wheel resonances in 9-14 Hz (conventional wheels 1 / 3 / 5 peak at
-    11.25 / 12.25 / 11.25 Hz), for HP removing the wheel 1 and 5 peaks (0.51-0.78 against
-    1.73-1.82) and for wheel 3 keeping its wheel-resonance peak (4.9-8.1 against 4.7-9.1).
-    "HP nearly removes the wheel 3 hull-resonance peak" is reproduced only with the thesis_A5
-    sizing at 0.05 m (1.36 vs 5.41); departs from C6.5 in the other readings (1.68 vs 1.44,
-    4.57 vs 5.41, 1.48 vs 1.44)."""
+    11.25 / 12.25 (12.00 at 0.05 m) / 11.25 Hz), for HP removing the wheel 1 and 5 peaks
+    (0.52-0.79 against 1.73-1.82) and for wheel 3 keeping its wheel-resonance peak (4.9-8.1 against
+    4.2-9.0). "HP nearly removes the wheel 3 hull-resonance peak" is reproduced only with the
+    thesis_A5 sizing at 0.05 m (1.36 vs 5.54); departs from C6.5 in the other readings (1.68 vs
+    1.43, 5.98 vs 5.54, 1.48 vs 1.43)."""
     v = C6.freq_readings(ch6["sweeps"], C6.C6_5)
     thesis(v[0], "YYYN")
     thesis(v[1], "YYYN")

@@ -166,7 +166,7 @@ fn venv_to(log: Option<&Path>) -> Result<PathBuf> {
             // pip compiles the bytecode at install (18 of its 30 CPU-seconds), and that stays:
             // with PYTHONDONTWRITEBYTECODE set, as on CI machines, Python would otherwise compile
             // numpy, pandas, scipy, distributed … from source in every process, every run
-            // (`--no-compile` cost the test run 200 CPU-seconds).
+            // (`--no-compile` made a cold test run take 1,047 CPU-seconds instead of 599).
             "-r",
             REQUIREMENTS,
         ]),
